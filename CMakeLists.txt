@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(qmocap VERSION 0.1.0 LANGUAGES C CXX)
+
+option(QMOCAP_WERROR "Treat compiler warnings as errors" OFF)
+option(QMOCAP_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(QMOCAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(QMOCAP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+include(QmocapTargets)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(QmocapOpenCV REQUIRED)
+find_package(Threads REQUIRED)
+
+if(QMOCAP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(QMOCAP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+find_package(glm REQUIRED)
+find_package(assimp REQUIRED)
+
+# Modules, bottom up: the model library (in tracker/) is used by every other.
+foreach(dir tracker synth eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(QMOCAP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(QMOCAP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+add_subdirectory(model)
+foreach(dir pf tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

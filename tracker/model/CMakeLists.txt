@@ -1,0 +1,18 @@
+qmocap_library(model
+  SOURCES
+    camera.cc
+    dof.cc
+    error.cc
+    kinematics.cc
+    model.cc
+    model_io.cc
+    output.cc
+    pose_csv.cc
+    progress.cc
+    quadric.cc
+    sequence.cc
+    yaml_util.cc
+  DEPS
+    Eigen3::Eigen
+    yaml-cpp
+)
