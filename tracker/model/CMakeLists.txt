@@ -3,16 +3,21 @@ qmocap_library(model
     camera.cc
     dof.cc
     error.cc
+    hidden_lines.cc
     kinematics.cc
     model.cc
     model_io.cc
     output.cc
     pose_csv.cc
     progress.cc
+    projection.cc
     quadric.cc
+    segment_sweep.cc
     sequence.cc
     yaml_util.cc
   DEPS
     Eigen3::Eigen
     yaml-cpp
 )
+
+add_subdirectory(tools)
