@@ -51,8 +51,19 @@ function(qmocap_test module name)
   qmocap_set_warnings(${target})
   set(labels ${module} ${ARG_LABELS})
   gtest_discover_tests(${target} TEST_PREFIX "${module}/"
-                       PROPERTIES LABELS "${labels}"
+                       PROPERTIES LABELS "${module}"
                        DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests (CMake 3.25) flattens a list-valued property, so a
+  # second label would become a bogus property name: set the full list from
+  # an include file that ctest runs after the discovered tests are defined.
+  if(ARG_LABELS)
+    set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+    file(WRITE "${label_file}"
+         "foreach(t IN LISTS ${target}_TESTS)\n"
+         "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n"
+         "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_file}")
+  endif()
 endfunction()
 
 # qmocap_benchmark(NAME SOURCES ... DEPS ...)
