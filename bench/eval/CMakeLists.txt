@@ -1,0 +1,4 @@
+qmocap_benchmark(eval_bench
+  SOURCES eval_bench.cc
+  DEPS qmocap::eval
+)
