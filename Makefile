@@ -32,7 +32,7 @@ gate: build
 	else echo "gate: qmocap-bench not built"; exit 1; fi
 
 demo: build
-	@$(BUILD)/bin/qmocap-bench scenes/suite --scene default -o demo-out --force
+	@$(BUILD)/bin/qmocap-bench scenes/suite --scene two_arms_mild_clutter -o demo-out --force
 
 bench: build
 	@for b in $(BUILD)/bin/*_bench; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done

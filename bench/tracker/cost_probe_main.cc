@@ -1,0 +1,94 @@
+// cost_probe SEQ_DIR OUT_DIR FRAME...: the measurement terms (eq. 16) of the
+// ground-truth pose and of the estimate at the given frames, for tuning.
+#include <cstdio>
+#include <cstdlib>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "tracker/model/kinematics.h"
+#include "tracker/model/pose_csv.h"
+#include "tracker/model/sequence.h"
+#include "tracker/pf/colour_cost.h"
+#include "tracker/pf/config.h"
+#include "tracker/pf/features.h"
+#include "tracker/pf/likelihood.h"
+
+using namespace qmocap;
+using namespace qmocap::pf;
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr,
+                 "usage: cost_probe SEQ_DIR OUT_DIR FRAME... [--config F]\n");
+    return 2;
+  }
+  const std::string seq = argv[1], out = argv[2];
+  TrackerConfig config = TrackerConfig::Defaults();
+  for (int i = 3; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--config")
+      config = LoadTrackerConfig(argv[i + 1]);
+  }
+  const SequenceInfo info = ReadSequenceInfo(seq);
+  const PoseTable gt = ReadPoseCsv(seq + "/groundtruth.csv");
+  const PoseTable est = ReadPoseCsv(out + "/estimate.csv");
+  FeatureExtractor fx(config.features);
+  ImageFeatures f;
+  fx.Compute(cv::imread(FramePath(seq, 0).string()), &f, nullptr);
+  Likelihood lik(info.model, info.camera, config.likelihood, 1);
+  const Kinematics kin = ForwardKinematics(info.model, gt.poses[0]);
+  for (Side s : kSides) {
+    const cv::Rect r = HandRectFromPose(info.model, kin, info.camera, s);
+    if (r.area() > 0)
+      lik.SetReference(s, HistogramOfRect(f.bins, f.colour_bins, r));
+  }
+  for (int i = 3; i < argc; ++i) {
+    if (std::string(argv[i]) == "--config") break;
+    const int k = std::atoi(argv[i]);
+    fx.Reset();
+    fx.Compute(cv::imread(FramePath(seq, k - 1).string()), &f, nullptr);
+    fx.Compute(cv::imread(FramePath(seq, k).string()), &f, nullptr);
+    lik.SetFrame(&f, info.model.rest_pose);
+    for (int which = 0; which < 2; ++which) {
+      const Pose& x = which == 0 ? gt.poses[k] : est.poses[k];
+      const CostTerms t = lik.Terms(x, 0);
+      CollisionKind kind;
+      InCollision(info.model, ForwardKinematics(info.model, x),
+                  config.likelihood.collision, &kind);
+      {
+        const Kinematics kx = ForwardKinematics(info.model, x);
+        const auto shapes = info.model.Shapes();
+        double worst = 1e9;
+        int wp = -1, wq = -1;
+        for (int p = 2; p <= 4; ++p) {
+          for (int q = 5; q <= 7; ++q) {
+            const auto& P = kx.world_from_part[p];
+            const auto& Q = kx.world_from_part[q];
+            const double d = SegmentDistance(
+                P.translation(),
+                P * Eigen::Vector3d(0, 0, shapes[p].dims.length),
+                Q.translation(),
+                Q * Eigen::Vector3d(0, 0, shapes[q].dims.length));
+            const double c =
+                d - std::max(shapes[p].dims.radius0, shapes[p].dims.radius1) -
+                std::max(shapes[q].dims.radius0, shapes[q].dims.radius1);
+            if (c < worst) {
+              worst = c;
+              wp = p;
+              wq = q;
+            }
+          }
+        }
+        std::printf("  arm-arm clearance %.3f m (parts %d, %d)\n", worst, wp,
+                    wq);
+      }
+      std::printf(
+          "frame %d %s: total %.3f edges %.3f (mean dt %.2f, vis %.0f px, "
+          "missing %.0f px) colour %.3f prior %.3f collision %.0f (kind %d)\n",
+          k, which == 0 ? "truth   " : "estimate", t.total, t.edges,
+          t.edge_detail.mean_dt_px, t.edge_detail.visible_px,
+          t.edge_detail.missing_px, t.colour, t.prior, t.collision,
+          static_cast<int>(kind));
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,148 @@
+// Benchmarks of the tracker's hot paths at 640x480 on frames drawn by the
+// tests' scene renderer:
+//   BM_ParticleCost      one particle: FK + projection + hidden lines + edge
+//                        sampling + colour + priors, one core;
+//   BM_Features          the per-frame image features;
+//   BM_FilterStep/T      one filter step of 500 particles (prediction,
+//                        weighting on T threads, resampling), features
+//                        precomputed;
+//   BM_Frame/T           features + filter step: one whole frame in memory.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "tests/tracker/pf/test_scene.h"
+#include "tracker/model/kinematics.h"
+#include "tracker/pf/colour_cost.h"
+#include "tracker/pf/config.h"
+#include "tracker/pf/features.h"
+#include "tracker/pf/likelihood.h"
+#include "tracker/pf/particle_filter.h"
+#include "tracker/pf/rng.h"
+#include "tracker/pf/thread_pool.h"
+
+namespace qmocap::pf {
+namespace {
+
+struct Fixture {
+  Fixture() {
+    const cv::Mat bg =
+        testing::Background(camera.width, camera.height, true, 3);
+    for (int k = 0; k < 8; ++k) {
+      frames.push_back(
+          testing::RenderScene(model, camera, testing::TestMotion(k), bg));
+    }
+  }
+  Model model;
+  Camera camera = Camera::Default(640, 480);
+  TrackerConfig config = TrackerConfig::Defaults();
+  std::vector<cv::Mat> frames;
+};
+
+const Fixture& Get() {
+  static const Fixture f;
+  return f;
+}
+
+void SetReferences(const Fixture& f, const ImageFeatures& features,
+                   Likelihood* lik) {
+  const Kinematics kin = ForwardKinematics(f.model, testing::TestMotion(0));
+  for (Side s : kSides) {
+    lik->SetReference(
+        s, HistogramOfRect(features.bins, features.colour_bins,
+                           HandRectFromPose(f.model, kin, f.camera, s)));
+  }
+}
+
+void BM_ParticleCost(benchmark::State& state) {
+  const Fixture& f = Get();
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  fx.Compute(f.frames[0], &features, nullptr);
+  fx.Compute(f.frames[1], &features, nullptr);
+  Likelihood lik(f.model, f.camera, f.config.likelihood, 1);
+  SetReferences(f, features, &lik);
+  lik.SetFrame(&features, f.model.rest_pose);
+  std::vector<Pose> poses(500);
+  Stream rng(StreamKey(1, 2));
+  for (Pose& p : poses) {
+    for (int d = 0; d < kNumDofs; ++d) {
+      p[d] = testing::TestMotion(1)[d] +
+             f.config.filter.process_noise[d] * rng.Normal();
+    }
+    p = f.model.Clamp(p);
+  }
+  std::size_t i = 0;
+  std::array<double, 2> arm;
+  double shared;
+  for (auto _ : state) {
+    lik.CostParts(poses[i++ % poses.size()], 0, &shared, &arm);
+    benchmark::DoNotOptimize(shared);
+  }
+}
+BENCHMARK(BM_ParticleCost);
+
+void BM_Features(benchmark::State& state) {
+  const Fixture& f = Get();
+  ThreadPool pool(static_cast<int>(state.range(0)));
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    fx.Compute(f.frames[k++ % f.frames.size()], &features, &pool);
+    benchmark::DoNotOptimize(features.dt.data);
+  }
+}
+BENCHMARK(BM_Features)->Arg(1)->Arg(2)->UseRealTime();
+
+void BM_FilterStep(benchmark::State& state) {
+  const Fixture& f = Get();
+  const int threads = static_cast<int>(state.range(0));
+  ThreadPool pool(threads);
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  fx.Compute(f.frames[0], &features, nullptr);
+  fx.Compute(f.frames[1], &features, nullptr);
+  Likelihood lik(f.model, f.camera, f.config.likelihood, threads);
+  SetReferences(f, features, &lik);
+  lik.SetFrame(&features, f.model.rest_pose);
+  ParticleFilter filter(f.model, f.config.filter, &pool);
+  filter.Initialise(testing::TestMotion(1));
+  int k = 1;
+  for (auto _ : state) {
+    filter.Step(k++, &lik);
+  }
+}
+BENCHMARK(BM_FilterStep)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Frame(benchmark::State& state) {
+  const Fixture& f = Get();
+  const int threads = static_cast<int>(state.range(0));
+  ThreadPool pool(threads);
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  Likelihood lik(f.model, f.camera, f.config.likelihood, threads);
+  fx.Compute(f.frames[0], &features, &pool);
+  SetReferences(f, features, &lik);
+  ParticleFilter filter(f.model, f.config.filter, &pool);
+  filter.Initialise(testing::TestMotion(0));
+  int k = 1;
+  for (auto _ : state) {
+    fx.Compute(f.frames[k % f.frames.size()], &features, &pool);
+    lik.SetFrame(&features, f.model.rest_pose);
+    filter.Step(k++, &lik);
+  }
+  state.counters["fps"] = benchmark::Counter(
+      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Frame)->Arg(1)->Arg(2)->UseRealTime()->Unit(
+    benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace qmocap::pf
+
+BENCHMARK_MAIN();

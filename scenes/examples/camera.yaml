@@ -1,0 +1,17 @@
+# Camera of a real video for qmocap-track --camera (docs/tracker.md, "Camera
+# file"). Every field below is required; values must be finite.
+# Frames: OpenCV's camera frame (+x right, +y down, +z forward); body frame
+# of the person: origin between the shoulders, +x their left, +y up, +z out of
+# the chest. Pixel centres: the top-left pixel's centre is (0, 0).
+width: 640
+height: 480
+K: [[525.0, 0.0, 319.5],
+    [0.0, 525.0, 239.5],
+    [0.0, 0.0, 1.0]]
+# Where the camera is: 2.4 m in front of the person at shoulder height,
+# looking at the chest. (Or give camera_from_world: {rotation: 3x3 rows,
+# translation: [x, y, z]} mapping body-frame points into the camera frame.)
+look_at:
+  eye: [0.0, 0.0, 2.4]
+  target: [0.0, -0.15, 0.0]
+  up: [0.0, 1.0, 0.0]

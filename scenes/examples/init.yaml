@@ -1,0 +1,20 @@
+# Manual initialisation for qmocap-track --init (docs/tracker.md, "Init
+# file"): the joint angles of the first frame and, for the reference colour
+# histogram of the hands (section IV-B), the image rectangle of a hand in the
+# first frame.
+#
+# pose: radians, or pose_deg: degrees - exactly one of the two, all 8 DOFs.
+pose_deg:
+  r_shoulder_flex: 0.0
+  r_shoulder_abd: 10.0
+  r_shoulder_rot: 0.0
+  r_elbow_flex: 15.0
+  l_shoulder_flex: 0.0
+  l_shoulder_abd: 10.0
+  l_shoulder_rot: 0.0
+  l_elbow_flex: 15.0
+# [x, y, width, height] in pixels of the first frame; at least one hand. A hand
+# without a rectangle uses the other hand's histogram.
+hand_rect:
+  right: [228, 380, 10, 10]
+  left: [402, 380, 10, 10]

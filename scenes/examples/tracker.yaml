@@ -1,0 +1,65 @@
+# qmocap-track configuration: every parameter with its default value.
+# docs/tracker.md explains each one and the paper equation it maps to.
+particles: 500            # N, section V
+seed: 1                   # --seed overrides
+
+filter:                   # section IV, eq. (11)
+  resample: always        # always | ess
+  ess_threshold: 0.5      # with resample: ess, resample when ESS < this * N
+  estimate: mean          # mean (circular weighted mean) | map
+  ar_damping: 0.5         # a in x_{k+1} = x_k + a (x_k - x_{k-1}) + w
+  process_noise_deg:      # standard deviation of w per DOF, degrees
+    default: 3.0
+    r_elbow_flex: 4.0
+    l_elbow_flex: 4.0
+  estimate_fraction: 0.0  # beyond-paper: share of particles drawn around the last estimate
+  estimate_noise_scale: 1.0
+  layers: 1               # beyond-paper: annealed layers (1 = plain SIR)
+  anneal_rate: 0.5        # beta_l = anneal_rate^(layers-1-l)
+  anneal_noise: 0.5       # diffusion before layer l: process_noise * anneal_noise^l
+  partitioned: true       # beyond-paper: resample each arm by its own cost terms
+
+features:                 # sections IV-A and IV-C
+  blur_sigma_px: 1.0
+  canny_low: 40.0
+  canny_high: 100.0
+  dt_truncate_px: 20.0
+  dt_mask: 3              # 3, 5 or 0 (exact)
+  motion: normal_flow     # none | normal_flow | difference | farneback
+  normal_flow_px: 0.3
+  motion_min_diff: 6.0
+  min_gradient: 4.0
+  motion_dilate_px: 1
+
+edges:                    # eqs. (12) and (13)
+  sample_step_px: 4.0
+  k_ch: 4.0
+  k_of: 0.5
+  hidden_cost_px: 4.0
+  static_parts: false
+  orientation_tolerance_deg: 30.0   # beyond-paper: oriented matching (0 = off)
+  orientation_mismatch_px: 10.0
+
+colour:                   # section IV-B
+  enabled: true
+  bins: 4                 # N_b
+  k_bh: 1.0
+  lambda1: 1.0            # eq. (16)
+  grid_along: 6
+  grid_across: 4
+  width_fraction: 0.7
+
+prior:                    # eq. (14)
+  k_s: 1.0
+  lambda2: 0.0            # eq. (16); 0 as in the paper's experiments
+  extension_k: 20.0       # beyond-paper: k_ext min(0, shoulder_flex)^2 per arm (0 = off)
+  target: rest            # rest (model rest_pose) | last (last estimate)
+
+collision:                # eq. (15)
+  lambda3: 5.0            # eq. (16)
+  margin_m: 0.03
+  samples: 6
+
+projection:               # section III
+  ellipse_segments: 24
+  cap_arcs: true

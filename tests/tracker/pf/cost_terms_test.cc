@@ -1,0 +1,291 @@
+// Tests of the separate measurement terms: features, contours (eqs. 12-13),
+// colour (IV-B), stabilisation (eq. 14) and collision (eq. 15).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/model/error.h"
+#include "tracker/model/kinematics.h"
+#include "tracker/pf/colour_cost.h"
+#include "tracker/pf/edge_cost.h"
+#include "tracker/pf/features.h"
+#include "tracker/pf/priors.h"
+
+namespace qmocap::pf {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+cv::Mat Square(int x) {
+  cv::Mat img(120, 160, CV_8UC3, cv::Scalar(40, 40, 40));
+  cv::rectangle(img, cv::Rect(x, 40, 40, 40), cv::Scalar(220, 220, 220),
+                cv::FILLED);
+  return img;
+}
+
+TEST(Features, DistanceTransformIsZeroOnEdgesAndTruncated) {
+  FeatureOptions o;
+  o.dt_truncate_px = 10.0f;
+  FeatureExtractor fx(o);
+  ImageFeatures f;
+  fx.Compute(Square(60), &f, nullptr);
+  ASSERT_EQ(f.dt.type(), CV_32F);
+  EXPECT_FALSE(f.has_motion);
+  // On the left edge of the square (x = 59 or 60), far away in the corner.
+  const float on_edge =
+      std::min(f.dt.at<float>(60, 59), f.dt.at<float>(60, 60));
+  EXPECT_LE(on_edge, 1.0f);
+  EXPECT_NEAR(f.dt.at<float>(60, 45), 15.0f > 10.0f ? 10.0f : 15.0f, 1.5f);
+  EXPECT_FLOAT_EQ(f.dt.at<float>(5, 5), 10.0f);
+  double maxv;
+  cv::minMaxLoc(f.dt, nullptr, &maxv);
+  EXPECT_LE(maxv, 10.0);
+}
+
+TEST(Features, NormalFlowMarksOnlyMovingEdges) {
+  FeatureOptions o;
+  FeatureExtractor fx(o);
+  ImageFeatures f;
+  // A static bar and a moving square.
+  auto frame = [](int x) {
+    cv::Mat img = Square(x);
+    cv::rectangle(img, cv::Rect(5, 5, 10, 100), cv::Scalar(200, 200, 200),
+                  cv::FILLED);
+    return img;
+  };
+  fx.Compute(frame(60), &f, nullptr);
+  fx.Compute(frame(64), &f, nullptr);
+  ASSERT_TRUE(f.has_motion);
+  int moving_square = 0, moving_bar = 0;
+  for (int y = 0; y < f.moving.rows; ++y) {
+    for (int x = 0; x < f.moving.cols; ++x) {
+      if (!f.moving.at<unsigned char>(y, x)) continue;
+      if (x < 25)
+        ++moving_bar;
+      else
+        ++moving_square;
+    }
+  }
+  EXPECT_EQ(moving_bar, 0);
+  EXPECT_GT(moving_square, 20);
+  // eq. (13): d_f <= d_all everywhere and < d_all near the moving edges.
+  cv::Mat diff = f.dt_all - f.dt;
+  double minv, maxv;
+  cv::minMaxLoc(diff, &minv, &maxv);
+  EXPECT_GE(minv, 0.0);
+  EXPECT_GT(maxv, 0.5);
+  // Near the static bar only d_all counts.
+  EXPECT_FLOAT_EQ(f.dt.at<float>(50, 20), f.dt_all.at<float>(50, 20));
+}
+
+TEST(Features, SameImageTwiceHasNoMovingEdges) {
+  FeatureExtractor fx(FeatureOptions{});
+  ImageFeatures f;
+  fx.Compute(Square(60), &f, nullptr);
+  fx.Compute(Square(60), &f, nullptr);
+  EXPECT_EQ(cv::countNonZero(f.moving), 0);
+}
+
+TEST(Features, ColourBinsAndParallelStagesAgree) {
+  FeatureOptions o;
+  o.colour_bins = 4;
+  FeatureExtractor a(o), b(o);
+  ImageFeatures fa, fb;
+  ThreadPool pool(2);
+  a.Compute(Square(60), &fa, nullptr);
+  b.Compute(Square(60), &fb, &pool);
+  EXPECT_EQ(fa.bins.at<cv::Vec3b>(60, 80), cv::Vec3b(3, 3, 3));  // 220 / 64
+  EXPECT_EQ(fa.bins.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(cv::norm(fa.dt, fb.dt, cv::NORM_INF), 0.0);
+}
+
+TEST(FeatureOptions, CheckNamesTheField) {
+  FeatureOptions o;
+  o.dt_mask = 4;
+  try {
+    o.Check("t.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dt_mask"), std::string::npos);
+  }
+}
+
+// A projection with one arm part outlined by the given segments.
+ProjectedModel OnePart(
+    const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& segs,
+    double hidden_px = 0.0) {
+  ProjectedModel pm;
+  double len = 0.0;
+  for (const auto& [a, b] : segs) {
+    pm.visible.push_back({a, b, Index(PartId::kRForearm)});
+    pm.outline.push_back({a, b, Index(PartId::kRForearm)});
+    len += (b - a).norm();
+  }
+  pm.visible_length_px[Index(PartId::kRForearm)] = len;
+  pm.outline_length_px[Index(PartId::kRForearm)] = len + hidden_px;
+  return pm;
+}
+
+std::array<bool, kNumParts> ArmParts() {
+  std::array<bool, kNumParts> p{};
+  for (int i = 2; i < kNumParts; ++i) p[i] = true;
+  return p;
+}
+
+TEST(EdgeCost, LowOnTheEdgeAndGrowsWithOffset) {
+  FeatureExtractor fx(FeatureOptions{});
+  ImageFeatures f;
+  fx.Compute(Square(60), &f, nullptr);
+  EdgeCostOptions o;
+  o.k_ch = 1.0;
+  double prev = -1.0;
+  for (double off : {0.0, 3.0, 6.0}) {
+    const auto pm = OnePart({{{59.5 + off, 45}, {59.5 + off, 75}}});
+    const EdgeCostResult r = EdgeCost(pm, f, ArmParts(), o);
+    EXPECT_GT(r.samples, 5);
+    EXPECT_NEAR(r.missing_px, 0.0, 1e-9);
+    EXPECT_GT(r.cost, prev);
+    prev = r.cost;
+  }
+  const auto on = OnePart({{{59.5, 45}, {59.5, 75}}});
+  EXPECT_LE(EdgeCost(on, f, ArmParts(), o).cost, 1.0 + 1e-9);
+}
+
+TEST(EdgeCost, HidingDoesNotPay) {
+  FeatureExtractor fx(FeatureOptions{});
+  ImageFeatures f;
+  fx.Compute(Square(60), &f, nullptr);
+  EdgeCostOptions o;
+  // Half of the outline matches an edge at distance ~4, the other half is
+  // hidden: charged hidden_cost_px, not dropped.
+  const auto shown =
+      OnePart({{{55.5, 42}, {55.5, 60}}, {{55.5, 60}, {55.5, 78}}});
+  const auto half_hidden = OnePart({{{55.5, 42}, {55.5, 60}}}, 18.0);
+  const auto all_hidden = OnePart({}, 36.0);
+  const double c_shown = EdgeCost(shown, f, ArmParts(), o).cost;
+  const double c_half = EdgeCost(half_hidden, f, ArmParts(), o).cost;
+  const double c_none = EdgeCost(all_hidden, f, ArmParts(), o).cost;
+  EXPECT_LT(c_shown, c_half);
+  EXPECT_LT(c_half, c_none);
+  EXPECT_NEAR(c_none, o.k_ch * o.hidden_cost_px, 1e-9);
+}
+
+TEST(EdgeCost, OffImageLengthIsCharged) {
+  FeatureExtractor fx(FeatureOptions{});
+  ImageFeatures f;
+  fx.Compute(Square(60), &f, nullptr);
+  EdgeCostOptions o;
+  const auto pm = OnePart({{{-100, 60}, {-10, 60}}});  // entirely off-image
+  const EdgeCostResult r = EdgeCost(pm, f, ArmParts(), o);
+  EXPECT_EQ(r.samples, 0);
+  EXPECT_NEAR(r.missing_px, 90.0, 1e-9);
+  EXPECT_NEAR(r.cost, o.k_ch * o.hidden_cost_px, 1e-9);
+}
+
+TEST(EdgeCost, ClipToImage) {
+  Eigen::Vector2d a(-10, 10), b(20, 10);
+  ASSERT_TRUE(ClipToImage(&a, &b, 16, 12));
+  EXPECT_DOUBLE_EQ(a.x(), 0.0);
+  EXPECT_DOUBLE_EQ(b.x(), 15.0);
+  Eigen::Vector2d c(-10, -1), d(-1, -5);
+  EXPECT_FALSE(ClipToImage(&c, &d, 16, 12));
+}
+
+TEST(Colour, BhattacharyyaOfIdenticalAndDisjointHistograms) {
+  cv::Mat bins(10, 10, CV_8UC3, cv::Scalar(1, 2, 3));
+  const ColourHistogram a = HistogramOfRect(bins, 8, {0, 0, 10, 10});
+  EXPECT_EQ(a.count, 100);
+  EXPECT_NEAR(BhattacharyyaSum(a, a), 0.0, 1e-9);
+  cv::Mat other(10, 10, CV_8UC3, cv::Scalar(5, 6, 7));
+  const ColourHistogram b = HistogramOfRect(other, 8, {0, 0, 10, 10});
+  EXPECT_NEAR(BhattacharyyaSum(a, b), 3.0, 1e-9);
+}
+
+TEST(Colour, HandOnSkinCostsLessThanHandOnBackground) {
+  const Model model;
+  const Camera camera = Camera::Default(160, 120);
+  Pose x = Pose::Zero();
+  x[Index(Dof::kRShoulderAbd)] = 80 * kDeg;
+  const Kinematics kin = ForwardKinematics(model, x);
+  ColourCostOptions o;
+  // Paint the hand's grid points in "skin" bin 3, the rest bin 0.
+  std::array<Eigen::Vector2d, 24> uv;
+  std::array<bool, 24> in;
+  ASSERT_EQ(HandGrid(model, kin, camera, Side::kRight, o, uv.data(), in.data()),
+            24);
+  cv::Mat bins(120, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int i = 0; i < 24; ++i) {
+    ASSERT_TRUE(in[i]);
+    cv::circle(bins, cv::Point(std::lround(uv[i].x()), std::lround(uv[i].y())),
+               1, cv::Scalar(3, 3, 3), cv::FILLED);
+  }
+  cv::Mat ref_bins(4, 4, CV_8UC3, cv::Scalar(3, 3, 3));
+  const ColourHistogram ref = HistogramOfRect(ref_bins, 8, {0, 0, 4, 4});
+  const double on =
+      ColourCost(model, kin, camera, bins, 8, Side::kRight, ref, o);
+  Pose y = x;
+  y[Index(Dof::kRShoulderAbd)] = 20 * kDeg;
+  const double off = ColourCost(model, ForwardKinematics(model, y), camera,
+                                bins, 8, Side::kRight, ref, o);
+  EXPECT_NEAR(on, 0.0, 1e-9);
+  EXPECT_GT(off, 2.0);
+  // The reference rectangle of the pose lies on the painted hand.
+  const cv::Rect r = HandRectFromPose(model, kin, camera, Side::kRight);
+  EXPECT_GT(r.area(), 0);
+  EXPECT_GT(HistogramOfRect(bins, 8, r).h[0][3], 0.5);
+}
+
+TEST(Stabilisation, QuadraticInTheFreeDofs) {
+  std::array<bool, kNumDofs> fixed{};
+  fixed[7] = true;
+  Pose x = Pose::Zero(), def = Pose::Zero();
+  x[0] = 0.5;
+  x[7] = 3.0;  // fixed: ignored
+  EXPECT_NEAR(StabilisationCost(x, def, fixed, 2.0), 2.0 * 0.25, 1e-12);
+}
+
+TEST(Collision, RestPoseIsFree) {
+  const Model model;
+  EXPECT_FALSE(InCollision(model, ForwardKinematics(model, Pose::Zero()), {}));
+}
+
+TEST(Collision, ForearmThroughTheTorso) {
+  const Model model;
+  Pose x = Pose::Zero();
+  // Shoulder flexed forward, elbow bent 150 deg, internal rotation: the
+  // forearm folds across the chest into the torso.
+  x[Index(Dof::kRShoulderAbd)] = -30 * kDeg;
+  x[Index(Dof::kRShoulderRot)] = 90 * kDeg;
+  x[Index(Dof::kRElbowFlex)] = 100 * kDeg;
+  EXPECT_TRUE(InCollision(model, ForwardKinematics(model, x), {}));
+}
+
+TEST(Collision, HandsCrossingInFront) {
+  const Model model;
+  Pose x = Pose::Zero();
+  for (Side s : kSides) {
+    x[FirstDof(s) + 0] = 90 * kDeg;   // arms forward, horizontal
+    x[FirstDof(s) + 1] = -40 * kDeg;  // towards the midline
+  }
+  EXPECT_TRUE(InCollision(model, ForwardKinematics(model, x), {}));
+  // Arms forward and parallel: no collision.
+  Pose y = Pose::Zero();
+  y[0] = y[4] = 90 * kDeg;
+  EXPECT_FALSE(InCollision(model, ForwardKinematics(model, y), {}));
+}
+
+TEST(Collision, SegmentDistance) {
+  using V = Eigen::Vector3d;
+  EXPECT_NEAR(SegmentDistance(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0), V(1, 1, 0)),
+              1.0, 1e-12);
+  EXPECT_NEAR(
+      SegmentDistance(V(0, 0, 0), V(1, 0, 0), V(0.5, -1, 1), V(0.5, 1, 1)), 1.0,
+      1e-12);
+  EXPECT_NEAR(SegmentDistance(V(0, 0, 0), V(1, 0, 0), V(2, 0, 0), V(3, 0, 0)),
+              1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace qmocap::pf

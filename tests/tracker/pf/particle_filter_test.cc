@@ -1,0 +1,284 @@
+#include "tracker/pf/particle_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "tracker/model/error.h"
+#include "tracker/pf/rng.h"
+#include "tracker/pf/thread_pool.h"
+
+namespace qmocap::pf {
+namespace {
+
+// Cost with its minimum at a target pose: sum_d ((x_d - t_d) / s)^2.
+class QuadraticCost : public ParticleCost {
+ public:
+  explicit QuadraticCost(double scale) : scale_(scale) {}
+  double Cost(const Pose& pose, int) override {
+    return (pose - target).squaredNorm() / (scale_ * scale_) + offset;
+  }
+  Pose target = Pose::Zero();
+  double offset = 0.0;
+
+ private:
+  double scale_;
+};
+
+Model FreeModel() {
+  Model m;
+  for (auto& l : m.limits) l = {-3.0, 3.0};
+  return m;
+}
+
+Pose Target(int k) {
+  Pose t;
+  for (int d = 0; d < kNumDofs; ++d) t[d] = 0.5 * std::sin(0.05 * k + d);
+  return t;
+}
+
+TEST(Rng, StreamsDependOnEveryKeyPart) {
+  const std::uint64_t a = StreamKey(1, 2, 3, 4);
+  EXPECT_NE(a, StreamKey(2, 2, 3, 4));
+  EXPECT_NE(a, StreamKey(1, 3, 3, 4));
+  EXPECT_NE(a, StreamKey(1, 2, 4, 4));
+  EXPECT_NE(a, StreamKey(1, 2, 3, 5));
+  Stream s(a);
+  double sum = 0.0, sum_sq = 0.0;
+  constexpr int kN = 20000;
+  for (int i = 0; i < kN; ++i) {
+    const double x = s.Normal();
+    sum += x;
+    sum_sq += x * x;
+  }
+  EXPECT_NEAR(sum / kN, 0.0, 0.03);
+  EXPECT_NEAR(sum_sq / kN, 1.0, 0.05);
+}
+
+TEST(ThreadPool, ParallelForCoversEveryIndexOnce) {
+  for (int threads : {1, 2, 5}) {
+    ThreadPool pool(threads);
+    std::vector<int> hits(103, 0);
+    pool.ParallelFor(103, [&](int b, int e, int) {
+      for (int i = b; i < e; ++i) ++hits[i];
+    });
+    for (int h : hits) EXPECT_EQ(h, 1);
+  }
+}
+
+TEST(ThreadPool, RethrowsWorkerException) {
+  ThreadPool pool(3);
+  EXPECT_THROW(pool.RunOnAll([](int w) {
+    if (w == 2) throw std::runtime_error("boom");
+  }),
+               std::runtime_error);
+  // Still usable afterwards.
+  int sum = 0;
+  std::mutex m;
+  pool.RunOnAll([&](int w) {
+    std::lock_guard<std::mutex> lock(m);
+    sum += w;
+  });
+  EXPECT_EQ(sum, 3);
+}
+
+TEST(SystematicResample, FollowsTheWeights) {
+  std::vector<double> w = {0.0, 0.5, 0.0, 0.25, 0.25};
+  std::vector<int> a;
+  SystematicResample(w, 0.3, 8, &a);
+  int counts[5] = {};
+  for (int i : a) ++counts[i];
+  EXPECT_EQ(counts[0], 0);
+  EXPECT_EQ(counts[1], 4);
+  EXPECT_EQ(counts[2], 0);
+  EXPECT_EQ(counts[3], 2);
+  EXPECT_EQ(counts[4], 2);
+}
+
+TEST(CircularMean, AveragesAcrossPi) {
+  const double pi = std::numbers::pi;
+  const std::vector<double> angles = {pi - 0.1, -pi + 0.1};
+  const std::vector<double> w = {0.5, 0.5};
+  EXPECT_NEAR(std::abs(CircularMean(angles, w)), pi, 1e-9);
+  EXPECT_NEAR(CircularMean({0.1, 0.3}, {0.5, 0.5}), 0.2, 1e-3);
+}
+
+TEST(ParticleFilter, TracksAMovingMinimum) {
+  ThreadPool pool(2);
+  ParticleFilterOptions o;
+  o.particles = 300;
+  o.process_noise = ParticleFilterOptions::UniformNoise(0.04);
+  ParticleFilter f(FreeModel(), o, &pool);
+  QuadraticCost cost(0.05);
+  f.Initialise(Target(0));
+  double max_err = 0.0;
+  for (int k = 1; k < 60; ++k) {
+    cost.target = Target(k);
+    const FilterStepSummary s = f.Step(k, &cost);
+    EXPECT_GT(s.ess, 1.0);
+    EXPECT_LE(s.ess, o.particles + 1e-9);
+    if (k > 5) {
+      max_err =
+          std::max(max_err, (f.estimate() - cost.target).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(max_err, 0.08);
+}
+
+TEST(ParticleFilter, SameSeedSameResultWhateverTheThreadCount) {
+  std::vector<Pose> runs[3];
+  const int threads[3] = {1, 2, 7};
+  for (int r = 0; r < 3; ++r) {
+    ThreadPool pool(threads[r]);
+    ParticleFilterOptions o;
+    o.particles = 97;
+    o.seed = 42;
+    o.estimate_fraction = 0.2;
+    o.layers = 2;
+    ParticleFilter f(FreeModel(), o, &pool);
+    QuadraticCost cost(0.1);
+    f.Initialise(Target(0));
+    for (int k = 1; k < 15; ++k) {
+      cost.target = Target(k);
+      f.Step(k, &cost);
+      runs[r].push_back(f.estimate());
+    }
+  }
+  for (int r = 1; r < 3; ++r) {
+    ASSERT_EQ(runs[r].size(), runs[0].size());
+    for (std::size_t k = 0; k < runs[0].size(); ++k) {
+      for (int d = 0; d < kNumDofs; ++d) {
+        EXPECT_EQ(runs[r][k][d], runs[0][k][d]) << "threads " << threads[r];
+      }
+    }
+  }
+}
+
+TEST(ParticleFilter, DifferentSeedsDiffer) {
+  Pose last[2];
+  for (int s = 0; s < 2; ++s) {
+    ThreadPool pool(1);
+    ParticleFilterOptions o;
+    o.particles = 50;
+    o.seed = 1 + s;
+    ParticleFilter f(FreeModel(), o, &pool);
+    QuadraticCost cost(0.1);
+    f.Initialise(Pose::Zero());
+    f.Step(1, &cost);
+    last[s] = f.estimate();
+  }
+  EXPECT_NE(last[0], last[1]);
+}
+
+TEST(ParticleFilter, HugeCostsDoNotUnderflow) {
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 500;
+  ParticleFilter f(FreeModel(), o, &pool);
+  QuadraticCost cost(0.01);
+  cost.offset = 1e6;  // exp(-1e6) is 0 in double: only log weights survive
+  cost.target = Pose::Constant(0.05);
+  f.Initialise(Pose::Zero());
+  const FilterStepSummary s = f.Step(1, &cost);
+  EXPECT_TRUE(std::isfinite(s.ess));
+  EXPECT_GE(s.ess, 1.0);
+  for (int d = 0; d < kNumDofs; ++d)
+    EXPECT_TRUE(std::isfinite(f.estimate()[d]));
+  // The best particles win: the estimate moved towards the target.
+  EXPECT_LT((f.estimate() - cost.target).norm(),
+            (Pose::Zero() - cost.target).norm());
+}
+
+TEST(ParticleFilter, AllInfiniteCostsFallBackToUniform) {
+  class Inf : public ParticleCost {
+    double Cost(const Pose&, int) override {
+      return std::numeric_limits<double>::infinity();
+    }
+  } cost;
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 20;
+  ParticleFilter f(FreeModel(), o, &pool);
+  f.Initialise(Pose::Zero());
+  const FilterStepSummary s = f.Step(1, &cost);
+  EXPECT_DOUBLE_EQ(s.ess, 20.0);
+}
+
+TEST(ParticleFilter, FixedDofsStayAndLimitsHold) {
+  Model m;
+  for (int d = 4; d < 8; ++d) m.fixed[d] = true;
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 200;
+  o.process_noise = ParticleFilterOptions::UniformNoise(0.5);  // large
+  ParticleFilter f(m, o, &pool);
+  QuadraticCost cost(10.0);
+  Pose init = Pose::Constant(0.3);
+  f.Initialise(init);
+  for (int k = 1; k < 10; ++k) {
+    f.Step(k, &cost);
+    for (const Pose& p : f.particles()) {
+      for (int d = 0; d < kNumDofs; ++d) {
+        EXPECT_GE(p[d], m.limits[d].min);
+        EXPECT_LE(p[d], m.limits[d].max);
+        if (d >= 4) {
+          EXPECT_EQ(p[d], 0.3);
+        }
+      }
+    }
+    for (int d = 4; d < 8; ++d) EXPECT_EQ(f.estimate()[d], 0.3);
+  }
+}
+
+TEST(ParticleFilter, EssModeKeepsWeightsBetweenFrames) {
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 100;
+  o.resample = ResampleMode::kEss;
+  o.ess_threshold = 0.0;  // never resample
+  ParticleFilter f(FreeModel(), o, &pool);
+  QuadraticCost cost(1.0);
+  f.Initialise(Pose::Zero());
+  const FilterStepSummary s1 = f.Step(1, &cost);
+  EXPECT_FALSE(s1.resampled);
+  double max_w = 0.0;
+  for (double w : f.weights()) max_w = std::max(max_w, w);
+  EXPECT_GT(max_w, 1.0 / 100);  // not uniform
+}
+
+TEST(ParticleFilter, PredictOnlyStepDoesNotMeasure) {
+  class Throws : public ParticleCost {
+    double Cost(const Pose&, int) override {
+      throw std::logic_error("measured");
+    }
+  } cost;
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 10;
+  ParticleFilter f(FreeModel(), o, &pool);
+  f.Initialise(Pose::Zero());
+  EXPECT_NO_THROW(f.Step(1, &cost, false));
+}
+
+TEST(ParticleFilterOptions, CheckNamesTheField) {
+  ParticleFilterOptions o;
+  o.particles = 0;
+  try {
+    o.Check("x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos);
+  }
+  o = ParticleFilterOptions{};
+  o.process_noise[3] = std::nan("");
+  EXPECT_THROW(o.Check(), InputError);
+  o = ParticleFilterOptions{};
+  o.layers = 0;
+  EXPECT_THROW(o.Check(), InputError);
+}
+
+}  // namespace
+}  // namespace qmocap::pf

@@ -1,0 +1,477 @@
+// The combined likelihood on drawn frames, the tracking loop, and the
+// qmocap-track command (flags, outputs, the monocular check, bad input).
+#include "tracker/pf/tracker.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/tracker/pf/test_scene.h"
+#include "tracker/model/error.h"
+#include "tracker/model/pose_csv.h"
+#include "tracker/model/sequence.h"
+#include "tracker/pf/config.h"
+#include "tracker/pf/features.h"
+#include "tracker/pf/input.h"
+#include "tracker/pf/likelihood.h"
+#include "tracker/pf/outputs.h"
+
+namespace qmocap::pf {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("qmocap_pf_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+int RunTrack(const std::string& args) {
+  const std::string cmd = std::string(QMOCAP_BINARY_DIR) +
+                          "/bin/qmocap-track " + args + " > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+Camera SmallCamera() { return Camera::Default(160, 120); }
+
+Pose LateralPose() {
+  Pose x = Pose::Zero();
+  x << 20 * kDeg, 60 * kDeg, 10 * kDeg, 60 * kDeg, 30 * kDeg, 50 * kDeg,
+      -10 * kDeg, 70 * kDeg;
+  return x;
+}
+
+TEST(Likelihood, TruePoseBeatsPerturbedPoses) {
+  const Model model;
+  const Camera camera = Camera::Default(320, 240);
+  const Pose truth = LateralPose();
+  const cv::Mat bg = testing::Background(camera.width, camera.height, false, 1);
+  const cv::Mat img = testing::RenderScene(model, camera, truth, bg);
+  FeatureExtractor fx(FeatureOptions{});
+  ImageFeatures f;
+  fx.Compute(img, &f, nullptr);
+  Likelihood lik(model, camera, LikelihoodOptions{}, 1);
+  lik.SetFrame(&f, model.rest_pose);
+  const Kinematics kin = ForwardKinematics(model, truth);
+  for (Side s : kSides) {
+    lik.SetReference(s,
+                     HistogramOfRect(f.bins, f.colour_bins,
+                                     HandRectFromPose(model, kin, camera, s)));
+  }
+  const CostTerms t = lik.Terms(truth, 0);
+  EXPECT_LT(t.edge_detail.mean_dt_px, 1.5);
+  EXPECT_LT(t.colour, 0.5);
+  EXPECT_EQ(t.collision, 0.0);
+  for (int d = 0; d < kNumDofs; ++d) {
+    for (double delta : {-15 * kDeg, 15 * kDeg}) {
+      if (d % kDofsPerArm == 2) continue;  // axial rotation: weakly observable
+      Pose p = truth;
+      p[d] += delta;
+      EXPECT_GT(lik.Cost(p, 0), t.total) << kDofNames[d] << " " << delta;
+    }
+  }
+}
+
+TEST(Likelihood, CollidingPoseIsPenalised) {
+  const Model model;
+  const Camera camera = SmallCamera();
+  FeatureExtractor fx(FeatureOptions{});
+  ImageFeatures f;
+  fx.Compute(cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0)), &f, nullptr);
+  LikelihoodOptions o;
+  o.lambda3 = 7.0;
+  Likelihood lik(model, camera, o, 1);
+  lik.SetFrame(&f, model.rest_pose);
+  Pose x = Pose::Zero();
+  x[Index(Dof::kRShoulderAbd)] = -30 * kDeg;
+  x[Index(Dof::kRShoulderRot)] = 90 * kDeg;
+  x[Index(Dof::kRElbowFlex)] = 100 * kDeg;
+  const CostTerms t = lik.Terms(x, 0);
+  EXPECT_EQ(t.collision, 1.0);
+  EXPECT_NEAR(t.total, t.edges + 7.0, 1e-9);
+}
+
+TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
+  const fs::path dir = TempDir("track");
+  testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(320, 240),
+                             12, false);
+  PoseTable results[2];
+  for (int r = 0; r < 2; ++r) {
+    const SequenceInfo info = ReadSequenceInfo(dir / "seq");
+    TrackSetup setup;
+    setup.model = info.model;
+    setup.camera = info.camera;
+    setup.initial =
+        ReadPoseCsv((dir / "seq" / "groundtruth.csv").string()).poses[0];
+    setup.frames = OpenSequenceFrames(dir / "seq", info.frame_count,
+                                      info.camera.width, info.camera.height);
+    TrackRunOptions o;
+    o.config.filter.particles = 150;
+    o.threads = r == 0 ? 1 : 3;
+    o.quiet = true;
+    const TrackSummary s = Track(&setup, o);
+    ASSERT_EQ(s.estimate.poses.size(), 12u);
+    ASSERT_EQ(s.frames.size(), 12u);
+    EXPECT_GT(s.fps, 0.0);
+    results[r] = s.estimate;
+  }
+  const PoseTable gt = ReadPoseCsv((dir / "seq" / "groundtruth.csv").string());
+  double err = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(results[0].poses[k], results[1].poses[k]) << "frame " << k;
+    err += (results[0].poses[k] - gt.poses[k]).cwiseAbs().mean();
+  }
+  EXPECT_LT(err / 12 / kDeg, 8.0);
+  fs::remove_all(dir);
+}
+
+class TrackCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(TempDir("cli"));
+    testing::WriteTestSequence(*dir_ / "seq", Model{}, SmallCamera(), 6, true);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static fs::path Seq() { return *dir_ / "seq"; }
+  static fs::path Dir() { return *dir_; }
+  // A copy of the sequence to break.
+  static fs::path Copy(const std::string& name) {
+    const fs::path p = *dir_ / name;
+    fs::remove_all(p);
+    fs::copy(Seq(), p, fs::copy_options::recursive);
+    return p;
+  }
+  static const std::string kFlags;
+  static fs::path* dir_;
+};
+fs::path* TrackCommand::dir_ = nullptr;
+const std::string TrackCommand::kFlags =
+    " --particles 40 --threads 2 --seed 3 --quiet";
+
+TEST_F(TrackCommand, WritesEstimateAndRunJson) {
+  const fs::path out = Dir() / "out_basic";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + out.string() + kFlags), 0);
+  const PoseTable est = ReadPoseCsv((out / "estimate.csv").string());
+  EXPECT_EQ(est.frames.size(), 6u);
+  const auto j = nlohmann::json::parse(ReadText(out / "run.json"));
+  for (const char* key : {"version", "seed", "threads", "particles", "config",
+                          "frame_count", "fps", "ms_per_frame_median",
+                          "per_frame", "skipped_frames", "timing"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["threads"], 2);
+  EXPECT_EQ(j["particles"], 40);
+  EXPECT_EQ(j["per_frame"].size(), 6u);
+  EXPECT_TRUE(j["per_frame"][1].contains("ess"));
+  for (const char* key : {"features_ms", "weighting_ms", "resampling_ms"}) {
+    EXPECT_TRUE(j["timing"].contains(key)) << key;
+  }
+  // Existing output without --force: refused, left alone.
+  EXPECT_EQ(RunTrack(Seq().string() + " -o " + out.string() + kFlags), 2);
+  EXPECT_TRUE(fs::exists(out / "estimate.csv"));
+  EXPECT_EQ(
+      RunTrack(Seq().string() + " -o " + out.string() + kFlags + " --force"),
+      0);
+}
+
+TEST_F(TrackCommand, MonocularOnlyFrameZeroOfTheGroundTruthIsRead) {
+  const fs::path cut = Copy("seq_cut");
+  PoseTable gt = ReadPoseCsv((cut / "groundtruth.csv").string());
+  gt.frames.resize(1);
+  gt.poses.resize(1);
+  WritePoseCsv((cut / "groundtruth.csv").string(), gt);
+  fs::remove_all(cut / "masks");
+  fs::remove_all(cut / "depth");
+  fs::remove(cut / "joints3d.csv");
+  fs::remove(cut / "joints2d.csv");
+  const fs::path a = Dir() / "out_full", b = Dir() / "out_cut";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + a.string() + kFlags + " --force"), 0);
+  ASSERT_EQ(RunTrack(cut.string() + " -o " + b.string() + kFlags + " --force"),
+            0);
+  const std::string ea = ReadText(a / "estimate.csv");
+  EXPECT_FALSE(ea.empty());
+  EXPECT_EQ(ea, ReadText(b / "estimate.csv"));
+}
+
+TEST_F(TrackCommand, BadFlagsAndInputExitTwoWithoutOutput) {
+  const fs::path out = Dir() / "out_bad";
+  fs::remove_all(out);
+  EXPECT_EQ(RunTrack(Seq().string() + " -o " + out.string() +
+                     " --particles 0 --quiet"),
+            2);
+  EXPECT_EQ(RunTrack(Seq().string() + " -o " + out.string() +
+                     " --particles -3 --quiet"),
+            2);
+  EXPECT_EQ(
+      RunTrack(Seq().string() + " -o " + out.string() + " --threads 0 --quiet"),
+      2);
+  EXPECT_EQ(RunTrack((Dir() / "nothing").string() + " -o " + out.string()), 2);
+  // Missing frame in the middle.
+  const fs::path missing = Copy("seq_missing");
+  fs::remove(FramePath(missing, 3));
+  EXPECT_EQ(RunTrack(missing.string() + " -o " + out.string() + kFlags), 2);
+  // No frames at all.
+  const fs::path empty = Copy("seq_empty");
+  fs::remove_all(empty / "frames");
+  EXPECT_EQ(RunTrack(empty.string() + " -o " + out.string() + kFlags), 2);
+  // Truncated frame.
+  const fs::path trunc = Copy("seq_trunc");
+  {
+    const std::string png = ReadText(FramePath(trunc, 2));
+    std::ofstream(FramePath(trunc, 2), std::ios::binary | std::ios::trunc)
+        << png.substr(0, png.size() / 3);
+  }
+  EXPECT_EQ(RunTrack(trunc.string() + " -o " + out.string() + kFlags), 2);
+  // Differently sized frame.
+  const fs::path sized = Copy("seq_size");
+  cv::imwrite(FramePath(sized, 4).string(),
+              cv::Mat(60, 80, CV_8UC3, cv::Scalar(1, 2, 3)));
+  EXPECT_EQ(RunTrack(sized.string() + " -o " + out.string() + kFlags), 2);
+  // Empty image folder, unreadable video.
+  fs::create_directories(Dir() / "empty_folder");
+  std::ofstream(Dir() / "cam.yaml")
+      << "width: 160\nheight: 120\nfx: 131\nfy: 131\n"
+         "cx: 79.5\ncy: 59.5\n"
+         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0]}\n";
+  std::ofstream(Dir() / "init.yaml")
+      << "pose: {r_shoulder_flex: 0, r_shoulder_abd: 0, r_shoulder_rot: 0, "
+         "r_elbow_flex: 0, l_shoulder_flex: 0, l_shoulder_abd: 0, "
+         "l_shoulder_rot: 0, l_elbow_flex: 0}\nhand_rect: {right: [10, 10, 5, "
+         "5]}\n";
+  const std::string video_flags = " --camera " + (Dir() / "cam.yaml").string() +
+                                  " --init " + (Dir() / "init.yaml").string();
+  EXPECT_EQ(RunTrack((Dir() / "empty_folder").string() + " -o " + out.string() +
+                     video_flags + kFlags),
+            2);
+  std::ofstream(Dir() / "junk.mp4") << "this is not a video";
+  EXPECT_EQ(RunTrack((Dir() / "junk.mp4").string() + " -o " + out.string() +
+                     video_flags + kFlags),
+            2);
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(Dir())) {
+    EXPECT_EQ(e.path().filename().string().find("out_bad"), std::string::npos)
+        << "left behind: " << e.path();
+  }
+}
+
+TEST_F(TrackCommand, SkipBadFramesPredictsThroughThem) {
+  const fs::path bad = Copy("seq_skip");
+  std::ofstream(FramePath(bad, 3), std::ios::binary | std::ios::trunc)
+      << "garbage";
+  const fs::path out = Dir() / "out_skip";
+  EXPECT_EQ(RunTrack(bad.string() + " -o " + out.string() + kFlags), 2);
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(RunTrack(bad.string() + " -o " + out.string() + kFlags +
+                     " --skip-bad-frames"),
+            0);
+  const auto j = nlohmann::json::parse(ReadText(out / "run.json"));
+  EXPECT_EQ(j["skipped_frames"], nlohmann::json::array({3}));
+  EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).frames.size(), 6u);
+}
+
+TEST_F(TrackCommand, ImageFolderWithCameraAndInit) {
+  const fs::path out = Dir() / "out_folder";
+  const std::string flags = " --camera " + (Dir() / "cam2.yaml").string() +
+                            " --init " + (Dir() / "init2.yaml").string();
+  std::ofstream(Dir() / "cam2.yaml")
+      << "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], [0, "
+         "0, 1]]\n"
+         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0], up: [0, 1, 0]}\n";
+  std::ofstream(Dir() / "init2.yaml")
+      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 10, r_shoulder_rot: "
+         "0, "
+         "r_elbow_flex: 20, l_shoulder_flex: 0, l_shoulder_abd: 10, "
+         "l_shoulder_rot: 0, l_elbow_flex: 20}\nhand_rect: {right: [50, 80, 4, "
+         "4]}\n";
+  EXPECT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out.string() +
+                     flags + kFlags + " --force"),
+            0);
+  EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).frames.size(), 6u);
+  // Camera with a missing field; init with a NaN.
+  std::ofstream(Dir() / "cam_bad.yaml")
+      << "width: 160\nfx: 131\nfy: 131\ncx: 79\ncy: 59\n"
+         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0]}\n";
+  const fs::path out_bad = Dir() / "out_folder_bad";
+  EXPECT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out_bad.string() +
+                     " --camera " + (Dir() / "cam_bad.yaml").string() +
+                     " --init " + (Dir() / "init2.yaml").string() + kFlags),
+            2);
+  std::ofstream(Dir() / "init_nan.yaml")
+      << "pose: {r_shoulder_flex: .nan, r_shoulder_abd: 0, r_shoulder_rot: 0, "
+         "r_elbow_flex: 0, l_shoulder_flex: 0, l_shoulder_abd: 0, "
+         "l_shoulder_rot: 0, l_elbow_flex: 0}\nhand_rect: {right: [10, 10, 5, "
+         "5]}\n";
+  EXPECT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out_bad.string() +
+                     " --camera " + (Dir() / "cam2.yaml").string() +
+                     " --init " + (Dir() / "init_nan.yaml").string() + kFlags),
+            2);
+  EXPECT_FALSE(fs::exists(out_bad));
+}
+
+TEST_F(TrackCommand, OverlayAndBvhAreWritten) {
+  const fs::path out = Dir() / "out_extras";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + out.string() + kFlags +
+                     " --overlay --bvh --force"),
+            0);
+  EXPECT_TRUE(fs::exists(out / "overlay.mp4") ||
+              fs::exists(out / "overlay" / "000005.png"));
+  EXPECT_TRUE(fs::exists(out / "motion.bvh"));
+}
+
+TEST(Init, MissingAndNanFieldsAreNamed) {
+  const fs::path dir = TempDir("init");
+  const Camera camera = SmallCamera();
+  std::ofstream(dir / "a.yaml")
+      << "pose: {r_shoulder_flex: 0}\nhand_rect: {right: [1, 1, 4, 4]}\n";
+  try {
+    LoadInitFile((dir / "a.yaml").string(), camera);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r_shoulder_abd"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "b.yaml")
+      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 0, r_shoulder_rot: 0, "
+         "r_elbow_flex: 90, l_shoulder_flex: 0, l_shoulder_abd: 0, "
+         "l_shoulder_rot: 0, l_elbow_flex: 0}\n";
+  try {
+    LoadInitFile((dir / "b.yaml").string(), camera);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hand_rect"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "c.yaml")
+      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 0, r_shoulder_rot: 0, "
+         "r_elbow_flex: 90, l_shoulder_flex: 0, l_shoulder_abd: 0, "
+         "l_shoulder_rot: 0, l_elbow_flex: 0}\nhand_rect: {left: [150, 100, "
+         "40, 40]}\n";
+  const InitSpec init = LoadInitFile((dir / "c.yaml").string(), camera);
+  EXPECT_NEAR(init.pose[3], 90 * kDeg, 1e-12);
+  ASSERT_TRUE(init.hand_rect[1].has_value());
+  EXPECT_EQ(*init.hand_rect[1], cv::Rect(150, 100, 10, 20));  // clipped
+  std::ofstream(dir / "cam.yaml")
+      << "width: 160\nheight: 120\nfx: .nan\nfy: 1\ncx: 1\ncy: 1\n"
+         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0]}\n";
+  EXPECT_THROW(LoadCameraFileStrict((dir / "cam.yaml").string()), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
+  const std::string example =
+      std::string(QMOCAP_SOURCE_DIR) + "/scenes/examples/tracker.yaml";
+  const TrackerConfig c = LoadTrackerConfig(example);
+  const TrackerConfig d = TrackerConfig::Defaults();
+  // The example documents the defaults.
+  EXPECT_EQ(ConfigToJson(c).dump(), ConfigToJson(d).dump());
+  const fs::path dir = TempDir("config");
+  std::ofstream(dir / "typo.yaml") << "edges: {k_chh: 1}\n";
+  try {
+    LoadTrackerConfig((dir / "typo.yaml").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("k_chh"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "nan.yaml") << "filter: {ar_damping: .nan}\n";
+  EXPECT_THROW(LoadTrackerConfig((dir / "nan.yaml").string()), InputError);
+  std::ofstream(dir / "neg.yaml") << "particles: -1\n";
+  EXPECT_THROW(LoadTrackerConfig((dir / "neg.yaml").string()), InputError);
+  std::ofstream(dir / "ok.yaml")
+      << "particles: 77\nfilter: {process_noise_deg: {default: 2, "
+         "r_elbow_flex: 5}}\n";
+  const TrackerConfig e = LoadTrackerConfig((dir / "ok.yaml").string());
+  EXPECT_EQ(e.filter.particles, 77);
+  EXPECT_NEAR(e.filter.process_noise[0], 2 * kDeg, 1e-12);
+  EXPECT_NEAR(e.filter.process_noise[3], 5 * kDeg, 1e-12);
+  fs::remove_all(dir);
+}
+
+// Rotation of an assimp node's animation key as a matrix.
+Eigen::Matrix3d KeyRotation(const aiNodeAnim* ch, int frame) {
+  const aiQuaternion q = ch->mRotationKeys[frame].mValue;
+  return Eigen::Quaterniond(q.w, q.x, q.y, q.z).toRotationMatrix();
+}
+
+TEST(Bvh, AssimpReadsTheAnglesBack) {
+  const Model model;
+  PoseTable table;
+  for (int k = 0; k < 3; ++k) {
+    Pose x;
+    x << 0.3 + 0.1 * k, 0.5, -0.2 + 0.05 * k, 1.0, 0.7, 0.2 * k, 0.4,
+        0.3 + 0.2 * k;
+    table.frames.push_back(k);
+    table.poses.push_back(x);
+  }
+  const std::string bvh = MotionToBvh(model, table, 15.0);
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bvh.data(), bvh.size(), 0, "bvh");
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_GE(scene->mNumAnimations, 1u);
+  const aiAnimation* anim = scene->mAnimations[0];
+  auto channel = [&](const std::string& name) -> const aiNodeAnim* {
+    for (unsigned i = 0; i < anim->mNumChannels; ++i) {
+      if (name == anim->mChannels[i]->mNodeName.C_Str())
+        return anim->mChannels[i];
+    }
+    return nullptr;
+  };
+  for (Side side : kSides) {
+    const std::string p = side == Side::kRight ? "r_" : "l_";
+    const aiNodeAnim* shoulder = channel(p + "shoulder");
+    const aiNodeAnim* elbow = channel(p + "elbow");
+    ASSERT_NE(shoulder, nullptr);
+    ASSERT_NE(elbow, nullptr);
+    ASSERT_EQ(shoulder->mNumRotationKeys, 3u);
+    const double s = side == Side::kRight ? -1.0 : 1.0;
+    const int d = FirstDof(side);
+    for (int k = 0; k < 3; ++k) {
+      // R = Rx(a) Rz(b) Ry(c) with a = -flex, b = s abd, c = -s rot:
+      // R(0,1) = -sin b, R(2,1) / R(1,1) = tan a, R(0,2) / R(0,0) = tan c.
+      const Eigen::Matrix3d r = KeyRotation(shoulder, k);
+      const double flex = -std::atan2(r(2, 1), r(1, 1));
+      const double abd = s * std::asin(std::clamp(-r(0, 1), -1.0, 1.0));
+      const double rot = -s * std::atan2(r(0, 2), r(0, 0));
+      const Pose& x = table.poses[k];
+      EXPECT_NEAR(flex, x[d], 0.01 * kDeg) << p << " flex " << k;
+      EXPECT_NEAR(abd, x[d + 1], 0.01 * kDeg) << p << " abd " << k;
+      EXPECT_NEAR(rot, x[d + 2], 0.01 * kDeg) << p << " rot " << k;
+      const Eigen::Matrix3d e = KeyRotation(elbow, k);
+      EXPECT_NEAR(-std::atan2(e(2, 1), e(1, 1)), x[d + 3], 0.01 * kDeg)
+          << p << " elbow";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace qmocap::pf

@@ -1,0 +1,23 @@
+qmocap_library(tracker
+  SOURCES
+    colour_cost.cc
+    config.cc
+    edge_cost.cc
+    features.cc
+    input.cc
+    likelihood.cc
+    outputs.cc
+    particle_filter.cc
+    priors.cc
+    thread_pool.cc
+    tracker.cc
+  DEPS
+    qmocap::model
+    opencv_core
+    opencv_imgproc
+    opencv_imgcodecs
+    opencv_video
+    opencv_videoio
+    nlohmann_json::nlohmann_json
+    Threads::Threads
+)

@@ -1,0 +1,256 @@
+#include "tracker/pf/config.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "tracker/model/error.h"
+#include "tracker/model/yaml_util.h"
+
+namespace qmocap::pf {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Per-DOF process noise, degrees: shoulders rotate less per frame than the
+// elbow bends, and the axial rotation is the least observable.
+constexpr std::array<double, kDofsPerArm> kNoiseDeg = {3.0, 3.0, 3.0, 4.0};
+
+const char* MotionName(MotionMode m) {
+  switch (m) {
+    case MotionMode::kNone:
+      return "none";
+    case MotionMode::kNormalFlow:
+      return "normal_flow";
+    case MotionMode::kDifference:
+      return "difference";
+    case MotionMode::kFarneback:
+      return "farneback";
+  }
+  return "none";
+}
+
+}  // namespace
+
+TrackerConfig TrackerConfig::Defaults() {
+  TrackerConfig c;
+  for (int d = 0; d < kNumDofs; ++d) {
+    c.filter.process_noise[d] = kNoiseDeg[d % kDofsPerArm] * kDeg;
+  }
+  return c;
+}
+
+void TrackerConfig::Check(const std::string& source) const {
+  filter.Check(source);
+  features.Check(source);
+  likelihood.Check(source);
+}
+
+TrackerConfig LoadTrackerConfig(const std::string& path) {
+  TrackerConfig c = TrackerConfig::Defaults();
+  YamlMap root(LoadYamlFile(path), path);
+  c.filter.particles = root.Int("particles", c.filter.particles);
+  c.filter.seed = root.Uint64("seed", c.filter.seed);
+  {
+    YamlMap m = root.Map("filter");
+    const std::string resample = m.String("resample", "always");
+    if (resample == "always") {
+      c.filter.resample = ResampleMode::kAlways;
+    } else if (resample == "ess") {
+      c.filter.resample = ResampleMode::kEss;
+    } else {
+      m.Fail("resample", "must be 'always' or 'ess', got '" + resample + "'");
+    }
+    c.filter.ess_threshold = m.Double("ess_threshold", c.filter.ess_threshold);
+    const std::string estimate = m.String("estimate", "mean");
+    if (estimate == "mean") {
+      c.filter.estimate = EstimateMode::kMean;
+    } else if (estimate == "map") {
+      c.filter.estimate = EstimateMode::kMap;
+    } else {
+      m.Fail("estimate", "must be 'mean' or 'map', got '" + estimate + "'");
+    }
+    c.filter.ar_damping = m.Double("ar_damping", c.filter.ar_damping);
+    {
+      YamlMap noise = m.Map("process_noise_deg");
+      if (noise.Has("default")) {
+        const double v = noise.Double("default", 0.0);
+        c.filter.process_noise.fill(v * kDeg);
+      }
+      for (int d = 0; d < kNumDofs; ++d) {
+        const std::string name(kDofNames[d]);
+        if (noise.Has(name)) {
+          c.filter.process_noise[d] = noise.Double(name, 0.0) * kDeg;
+        }
+      }
+      noise.CheckNoUnknownKeys();
+    }
+    c.filter.estimate_fraction =
+        m.Double("estimate_fraction", c.filter.estimate_fraction);
+    c.filter.estimate_noise_scale =
+        m.Double("estimate_noise_scale", c.filter.estimate_noise_scale);
+    c.filter.layers = m.Int("layers", c.filter.layers);
+    c.filter.anneal_rate = m.Double("anneal_rate", c.filter.anneal_rate);
+    c.filter.anneal_noise = m.Double("anneal_noise", c.filter.anneal_noise);
+    c.filter.partitioned = m.Bool("partitioned", c.filter.partitioned);
+    m.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap m = root.Map("features");
+    FeatureOptions& f = c.features;
+    f.blur_sigma_px = m.Double("blur_sigma_px", f.blur_sigma_px);
+    f.canny_low = m.Double("canny_low", f.canny_low);
+    f.canny_high = m.Double("canny_high", f.canny_high);
+    f.dt_truncate_px =
+        static_cast<float>(m.Double("dt_truncate_px", f.dt_truncate_px));
+    f.dt_mask = m.Int("dt_mask", f.dt_mask);
+    const std::string motion = m.String("motion", MotionName(f.motion));
+    if (motion == "none") {
+      f.motion = MotionMode::kNone;
+    } else if (motion == "normal_flow") {
+      f.motion = MotionMode::kNormalFlow;
+    } else if (motion == "difference") {
+      f.motion = MotionMode::kDifference;
+    } else if (motion == "farneback") {
+      f.motion = MotionMode::kFarneback;
+    } else {
+      m.Fail("motion",
+             "must be none, normal_flow, difference or farneback, got '" +
+                 motion + "'");
+    }
+    f.normal_flow_px = m.Double("normal_flow_px", f.normal_flow_px);
+    f.motion_min_diff = m.Double("motion_min_diff", f.motion_min_diff);
+    f.min_gradient = m.Double("min_gradient", f.min_gradient);
+    f.motion_dilate_px = m.Int("motion_dilate_px", f.motion_dilate_px);
+    m.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap m = root.Map("edges");
+    EdgeCostOptions& e = c.likelihood.edges;
+    e.sample_step_px = m.Double("sample_step_px", e.sample_step_px);
+    e.k_ch = m.Double("k_ch", e.k_ch);
+    c.features.k_of = m.Double("k_of", c.features.k_of);
+    e.hidden_cost_px = m.Double("hidden_cost_px", e.hidden_cost_px);
+    e.static_parts = m.Bool("static_parts", e.static_parts);
+    e.orientation_tolerance_deg =
+        m.Double("orientation_tolerance_deg", e.orientation_tolerance_deg);
+    e.orientation_mismatch_px =
+        m.Double("orientation_mismatch_px", e.orientation_mismatch_px);
+    m.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap m = root.Map("colour");
+    LikelihoodOptions& l = c.likelihood;
+    l.use_colour = m.Bool("enabled", l.use_colour);
+    c.features.colour_bins = m.Int("bins", c.features.colour_bins);
+    l.colour.k_bh = m.Double("k_bh", l.colour.k_bh);
+    l.lambda1 = m.Double("lambda1", l.lambda1);
+    l.colour.grid_along = m.Int("grid_along", l.colour.grid_along);
+    l.colour.grid_across = m.Int("grid_across", l.colour.grid_across);
+    l.colour.width_fraction =
+        m.Double("width_fraction", l.colour.width_fraction);
+    m.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap m = root.Map("prior");
+    LikelihoodOptions& l = c.likelihood;
+    l.prior.k_s = m.Double("k_s", l.prior.k_s);
+    l.lambda2 = m.Double("lambda2", l.lambda2);
+    l.prior.extension_k = m.Double("extension_k", l.prior.extension_k);
+    const std::string target = m.String("target", "rest");
+    if (target == "rest") {
+      l.prior.to_last_estimate = false;
+    } else if (target == "last") {
+      l.prior.to_last_estimate = true;
+    } else {
+      m.Fail("target", "must be 'rest' or 'last', got '" + target + "'");
+    }
+    m.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap m = root.Map("collision");
+    LikelihoodOptions& l = c.likelihood;
+    l.lambda3 = m.Double("lambda3", l.lambda3);
+    l.collision.margin_m = m.Double("margin_m", l.collision.margin_m);
+    l.collision.torso_samples = m.Int("samples", l.collision.torso_samples);
+    m.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap m = root.Map("projection");
+    ProjectionOptions& p = c.likelihood.projection;
+    p.ellipse_segments = m.Int("ellipse_segments", p.ellipse_segments);
+    p.cap_arcs = m.Bool("cap_arcs", p.cap_arcs);
+    m.CheckNoUnknownKeys();
+  }
+  root.CheckNoUnknownKeys();
+  c.features.orientation = c.likelihood.edges.orientation_tolerance_deg > 0.0;
+  c.Check(path);
+  return c;
+}
+
+nlohmann::json ConfigToJson(const TrackerConfig& c) {
+  using nlohmann::json;
+  json noise = json::object();
+  for (int d = 0; d < kNumDofs; ++d) {
+    noise[std::string(kDofNames[d])] = c.filter.process_noise[d] / kDeg;
+  }
+  const FeatureOptions& f = c.features;
+  const LikelihoodOptions& l = c.likelihood;
+  return json{
+      {"particles", c.filter.particles},
+      {"seed", c.filter.seed},
+      {"filter",
+       {{"resample",
+         c.filter.resample == ResampleMode::kAlways ? "always" : "ess"},
+        {"ess_threshold", c.filter.ess_threshold},
+        {"estimate", c.filter.estimate == EstimateMode::kMean ? "mean" : "map"},
+        {"ar_damping", c.filter.ar_damping},
+        {"process_noise_deg", noise},
+        {"estimate_fraction", c.filter.estimate_fraction},
+        {"estimate_noise_scale", c.filter.estimate_noise_scale},
+        {"layers", c.filter.layers},
+        {"anneal_rate", c.filter.anneal_rate},
+        {"anneal_noise", c.filter.anneal_noise},
+        {"partitioned", c.filter.partitioned}}},
+      {"features",
+       {{"blur_sigma_px", f.blur_sigma_px},
+        {"canny_low", f.canny_low},
+        {"canny_high", f.canny_high},
+        {"dt_truncate_px", f.dt_truncate_px},
+        {"dt_mask", f.dt_mask},
+        {"motion", MotionName(f.motion)},
+        {"normal_flow_px", f.normal_flow_px},
+        {"motion_min_diff", f.motion_min_diff},
+        {"min_gradient", f.min_gradient},
+        {"motion_dilate_px", f.motion_dilate_px}}},
+      {"edges",
+       {{"sample_step_px", l.edges.sample_step_px},
+        {"k_ch", l.edges.k_ch},
+        {"k_of", f.k_of},
+        {"hidden_cost_px", l.edges.hidden_cost_px},
+        {"static_parts", l.edges.static_parts},
+        {"orientation_tolerance_deg", l.edges.orientation_tolerance_deg},
+        {"orientation_mismatch_px", l.edges.orientation_mismatch_px}}},
+      {"colour",
+       {{"enabled", l.use_colour},
+        {"bins", f.colour_bins},
+        {"k_bh", l.colour.k_bh},
+        {"lambda1", l.lambda1},
+        {"grid_along", l.colour.grid_along},
+        {"grid_across", l.colour.grid_across},
+        {"width_fraction", l.colour.width_fraction}}},
+      {"prior",
+       {{"k_s", l.prior.k_s},
+        {"lambda2", l.lambda2},
+        {"extension_k", l.prior.extension_k},
+        {"target", l.prior.to_last_estimate ? "last" : "rest"}}},
+      {"collision",
+       {{"lambda3", l.lambda3},
+        {"margin_m", l.collision.margin_m},
+        {"samples", l.collision.torso_samples}}},
+      {"projection",
+       {{"ellipse_segments", l.projection.ellipse_segments},
+        {"cap_arcs", l.projection.cap_arcs}}},
+  };
+}
+
+}  // namespace qmocap::pf

@@ -1,0 +1,33 @@
+// tracker.yaml: every parameter of the tracker, each with its default (see
+// docs/tracker.md for the equation each one maps to). Unknown keys are errors.
+#ifndef QMOCAP_TRACKER_PF_CONFIG_H_
+#define QMOCAP_TRACKER_PF_CONFIG_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tracker/pf/features.h"
+#include "tracker/pf/likelihood.h"
+#include "tracker/pf/particle_filter.h"
+
+namespace qmocap::pf {
+
+struct TrackerConfig {
+  ParticleFilterOptions filter;  // filter.particles, filter.seed included
+  FeatureOptions features;
+  LikelihoodOptions likelihood;
+
+  // The defaults of the shipped configuration.
+  static TrackerConfig Defaults();
+  void Check(const std::string& source = "tracker config") const;
+};
+
+// Reads `path` over the defaults; throws InputError naming file, key, line.
+TrackerConfig LoadTrackerConfig(const std::string& path);
+// Every parameter, in the tracker.yaml layout (angles in degrees where the
+// file has them in degrees).
+nlohmann::json ConfigToJson(const TrackerConfig& config);
+
+}  // namespace qmocap::pf
+
+#endif  // QMOCAP_TRACKER_PF_CONFIG_H_

@@ -1,0 +1,104 @@
+// Per-frame image features, computed once per frame and shared read-only by
+// every particle (section IV-A to IV-C):
+//   * edges: Canny on the smoothed grey image;
+//   * moving edges: the edge pixels whose normal flow |I_t| / |grad I| exceeds
+//     a threshold (IV-C; frame differencing or dense Farneback flow as
+//     options);
+//   * the truncated distance transforms of both edge sets, already combined
+//     point-wise by eq. (13): d_f(p) = min(d_all(p), K_of d_of(p)), so that a
+//     particle samples one image;
+//   * the colour histogram bin of every pixel and channel (IV-B).
+// Images are OpenCV BGR, 8 bits per channel; pixel centres follow camera.h.
+#ifndef QMOCAP_TRACKER_PF_FEATURES_H_
+#define QMOCAP_TRACKER_PF_FEATURES_H_
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "tracker/pf/thread_pool.h"
+
+namespace qmocap::pf {
+
+inline constexpr unsigned char kNoOrientation = 255;
+// The value came from a moving edge (eq. 13): any orientation matches.
+inline constexpr unsigned char kAnyOrientation = 254;
+
+enum class MotionMode { kNone, kNormalFlow, kDifference, kFarneback };
+
+struct FeatureOptions {
+  double blur_sigma_px = 1.0;  // Gaussian pre-smoothing (0: none)
+  double canny_low = 40.0;
+  double canny_high = 100.0;
+  float dt_truncate_px = 20.0f;  // DT values are capped here
+  int dt_mask = 3;               // cv::distanceTransform mask: 3, 5 or 0
+                                 // (0 = exact)
+  MotionMode motion = MotionMode::kNormalFlow;
+  // Normal flow: an edge pixel moves when |I_t| > normal_flow_px * |grad I|
+  // (grey levels per frame vs grey levels per pixel) and |I_t| >
+  // motion_min_diff. Difference: when |I_t| > motion_min_diff. Farneback:
+  // when the flow magnitude exceeds normal_flow_px.
+  double normal_flow_px = 0.3;
+  double motion_min_diff = 6.0;
+  double min_gradient = 4.0;  // |grad I| floor in the normal-flow ratio
+  int motion_dilate_px = 1;   // |I_t| is taken as the max over this radius
+  // Eq. (13): K_of.
+  double k_of = 0.5;
+  int colour_bins = 4;  // N_b per channel, 2..64
+  // Also give, for every pixel, the gradient orientation of its nearest edge
+  // pixel (for the oriented contour matching of edge_cost.h; beyond-paper).
+  bool orientation = true;
+
+  void Check(const std::string& source = "tracker config") const;
+};
+
+struct ImageFeatures {
+  int width = 0;
+  int height = 0;
+  cv::Mat grey;    // CV_8U, smoothed
+  cv::Mat edges;   // CV_8U, 255 on edges
+  cv::Mat moving;  // CV_8U, 255 on moving edges (empty without motion)
+  cv::Mat dt_all;  // CV_32F, truncated DT of `edges`
+  cv::Mat dt;      // CV_32F, eq. (13) combined: what particles sample
+  // CV_8U, with `orientation`: gradient orientation in degrees [0, 180) of
+  // the edge pixel that gave `dt` its value (kNoOrientation: none;
+  // kAnyOrientation: a moving edge, whose orientation is not kept - the
+  // motion filter already rejects static clutter and it saves a labelled DT).
+  cv::Mat orientation;
+  cv::Mat bins;  // CV_8UC3, colour bin per channel (BGR order)
+  bool has_motion = false;
+  int colour_bins = 8;
+  float dt_truncate_px = 20.0f;
+};
+
+class FeatureExtractor {
+ public:
+  explicit FeatureExtractor(FeatureOptions options);
+
+  // Features of `bgr` (CV_8UC3). The previous call's frame is the reference
+  // for motion; the first frame (or after Reset) has none, so d_f = d_all.
+  // `pool` (may be null) runs the independent stages concurrently.
+  void Compute(const cv::Mat& bgr, ImageFeatures* out, ThreadPool* pool);
+  void Reset();
+
+  const FeatureOptions& options() const { return options_; }
+
+ private:
+  void MotionEdges(const cv::Mat& grey, const cv::Mat& edges, cv::Mat* moving);
+  // Truncated DT of `edges` and, with `orientation`, the orientation of the
+  // nearest edge pixel per pixel (labels, table, orient unused without).
+  void Dt(const cv::Mat& edges, const cv::Mat& grey, bool orientation,
+          cv::Mat* inv, cv::Mat* labels, std::vector<unsigned char>* table,
+          cv::Mat* dt, cv::Mat* orient);
+
+  FeatureOptions options_;
+  cv::Mat prev_grey_;
+  cv::Mat lut_;
+  cv::Mat scratch_inv_, scratch_inv_of_, scratch_dt_of_, scratch_diff_,
+      scratch_flow_, labels_, orient_all_;
+  std::vector<unsigned char> table_;
+};
+
+}  // namespace qmocap::pf
+
+#endif  // QMOCAP_TRACKER_PF_FEATURES_H_

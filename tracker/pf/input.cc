@@ -1,0 +1,267 @@
+#include "tracker/pf/input.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <system_error>
+
+#include "tracker/model/model_io.h"
+#include "tracker/model/sequence.h"
+#include "tracker/model/yaml_util.h"
+
+namespace qmocap::pf {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Decodes an image file into 8-bit BGR of the expected size.
+cv::Mat ReadImage(const fs::path& path, int width, int height) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw BadFrameError(path.string(), "", "frame is missing");
+  }
+  cv::Mat img = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (img.empty()) {
+    throw BadFrameError(path.string(), "",
+                        "cannot be decoded (truncated or not an image)");
+  }
+  if (img.cols != width || img.rows != height) {
+    throw BadFrameError(path.string(), "size",
+                        "frame is " + std::to_string(img.cols) + "x" +
+                            std::to_string(img.rows) + ", camera is " +
+                            std::to_string(width) + "x" +
+                            std::to_string(height));
+  }
+  return img;
+}
+
+class SequenceFrames : public FrameSource {
+ public:
+  SequenceFrames(fs::path dir, int count, int w, int h)
+      : dir_(std::move(dir)), count_(count), w_(w), h_(h) {}
+  int count() const override { return count_; }
+  bool Next(cv::Mat* bgr) override {
+    if (next_ >= count_) return false;
+    const int i = next_++;
+    *bgr = ReadImage(FramePath(dir_, i), w_, h_);
+    return true;
+  }
+  std::string name() const override { return (dir_ / "frames").string(); }
+
+ private:
+  fs::path dir_;
+  int count_, w_, h_;
+  int next_ = 0;
+};
+
+class FolderFrames : public FrameSource {
+ public:
+  FolderFrames(fs::path dir, std::vector<fs::path> files, int w, int h)
+      : dir_(std::move(dir)), files_(std::move(files)), w_(w), h_(h) {}
+  int count() const override { return static_cast<int>(files_.size()); }
+  bool Next(cv::Mat* bgr) override {
+    if (next_ >= files_.size()) return false;
+    *bgr = ReadImage(files_[next_++], w_, h_);
+    return true;
+  }
+  std::string name() const override { return dir_.string(); }
+
+ private:
+  fs::path dir_;
+  std::vector<fs::path> files_;
+  int w_, h_;
+  std::size_t next_ = 0;
+};
+
+class VideoFrames : public FrameSource {
+ public:
+  VideoFrames(fs::path file, cv::VideoCapture cap, int count, int w, int h)
+      : file_(std::move(file)),
+        cap_(std::move(cap)),
+        count_(count),
+        w_(w),
+        h_(h) {}
+  int count() const override { return count_; }
+  bool Next(cv::Mat* bgr) override {
+    cv::Mat frame;
+    if (!cap_.read(frame) || frame.empty()) return false;
+    const int i = read_++;
+    if (frame.type() == CV_8UC1) {
+      cv::cvtColor(frame, *bgr, cv::COLOR_GRAY2BGR);
+    } else if (frame.type() == CV_8UC4) {
+      cv::cvtColor(frame, *bgr, cv::COLOR_BGRA2BGR);
+    } else if (frame.type() == CV_8UC3) {
+      *bgr = frame;
+    } else {
+      throw BadFrameError(file_.string(), "frame " + std::to_string(i),
+                          "unsupported pixel format");
+    }
+    if (bgr->cols != w_ || bgr->rows != h_) {
+      throw BadFrameError(file_.string(), "frame " + std::to_string(i),
+                          "frame is " + std::to_string(bgr->cols) + "x" +
+                              std::to_string(bgr->rows) + ", camera is " +
+                              std::to_string(w_) + "x" + std::to_string(h_));
+    }
+    return true;
+  }
+  std::string name() const override { return file_.string(); }
+
+ private:
+  fs::path file_;
+  cv::VideoCapture cap_;
+  int count_, w_, h_;
+  int read_ = 0;
+};
+
+class MemoryFrames : public FrameSource {
+ public:
+  MemoryFrames(std::vector<cv::Mat> frames, std::string name)
+      : frames_(std::move(frames)), name_(std::move(name)) {}
+  int count() const override { return static_cast<int>(frames_.size()); }
+  bool Next(cv::Mat* bgr) override {
+    if (next_ >= frames_.size()) return false;
+    *bgr = frames_[next_++];
+    return true;
+  }
+  std::string name() const override { return name_; }
+
+ private:
+  std::vector<cv::Mat> frames_;
+  std::string name_;
+  std::size_t next_ = 0;
+};
+
+bool IsImageFile(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" ||
+         ext == ".tif" || ext == ".tiff" || ext == ".ppm";
+}
+
+}  // namespace
+
+std::unique_ptr<FrameSource> OpenSequenceFrames(const fs::path& seq_dir,
+                                                int frame_count, int width,
+                                                int height) {
+  if (frame_count <= 0) {
+    throw InputError((seq_dir / "sequence.yaml").string(), "frame_count",
+                     "must be > 0");
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(FramePath(seq_dir, 0), ec)) {
+    throw InputError(FramePath(seq_dir, 0).string(), "",
+                     "frame 0 is missing (no frames in the sequence)");
+  }
+  return std::make_unique<SequenceFrames>(seq_dir, frame_count, width, height);
+}
+
+std::unique_ptr<FrameSource> OpenImageFolder(const fs::path& dir, int width,
+                                             int height) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_regular_file() && IsImageFile(e.path())) files.push_back(e.path());
+  }
+  if (ec) throw InputError(dir.string(), "", "cannot list: " + ec.message());
+  if (files.empty()) {
+    throw InputError(dir.string(), "", "folder holds no image files");
+  }
+  std::sort(files.begin(), files.end());
+  return std::make_unique<FolderFrames>(dir, std::move(files), width, height);
+}
+
+std::unique_ptr<FrameSource> OpenVideo(const fs::path& file, int width,
+                                       int height) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw InputError(file.string(), "", "no such file or folder");
+  }
+  cv::VideoCapture cap;
+  bool opened = false;
+  try {
+    opened = cap.open(file.string());
+  } catch (const cv::Exception&) {
+    opened = false;
+  }
+  if (!opened || !cap.isOpened()) {
+    throw InputError(file.string(), "", "cannot be read as a video");
+  }
+  const double n = cap.get(cv::CAP_PROP_FRAME_COUNT);
+  const int count =
+      std::isfinite(n) && n >= 1 && n < 1e8 ? static_cast<int>(n) : -1;
+  return std::make_unique<VideoFrames>(file, std::move(cap), count, width,
+                                       height);
+}
+
+std::unique_ptr<FrameSource> InMemoryFrames(std::vector<cv::Mat> frames,
+                                            std::string name) {
+  return std::make_unique<MemoryFrames>(std::move(frames), std::move(name));
+}
+
+InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
+  YamlMap root(LoadYamlFile(path), path);
+  InitSpec init;
+  const bool has_rad = root.Has("pose");
+  const bool has_deg = root.Has("pose_deg");
+  if (has_rad == has_deg) {
+    root.Fail("pose", "give exactly one of 'pose' (radians) or 'pose_deg'");
+  }
+  {
+    const std::string key = has_rad ? "pose" : "pose_deg";
+    YamlMap pose = root.Map(key);
+    const double scale = has_rad ? 1.0 : std::acos(-1.0) / 180.0;
+    for (int d = 0; d < kNumDofs; ++d) {
+      init.pose[d] = pose.RequiredDouble(std::string(kDofNames[d])) * scale;
+    }
+    pose.CheckNoUnknownKeys();
+  }
+  {
+    YamlMap rects = root.Map("hand_rect");
+    for (Side s : kSides) {
+      const std::string key = s == Side::kRight ? "right" : "left";
+      const auto v = rects.OptionalDoubles(key, 4);
+      if (!v) continue;
+      const std::vector<double>& r = *v;
+      if (r[2] < 1 || r[3] < 1)
+        rects.Fail(key, "width and height must be >= 1");
+      const cv::Rect rect(static_cast<int>(std::lround(r[0])),
+                          static_cast<int>(std::lround(r[1])),
+                          static_cast<int>(std::lround(r[2])),
+                          static_cast<int>(std::lround(r[3])));
+      const cv::Rect inside =
+          rect & cv::Rect(0, 0, camera.width, camera.height);
+      if (inside.area() < 1)
+        rects.Fail(key, "rectangle lies outside the image");
+      init.hand_rect[static_cast<int>(s)] = inside;
+    }
+    rects.CheckNoUnknownKeys();
+    if (!init.hand_rect[0] && !init.hand_rect[1]) {
+      root.Fail("hand_rect",
+                "needs at least one of 'right' or 'left': [x, y, w, h]");
+    }
+  }
+  root.CheckNoUnknownKeys();
+  return init;
+}
+
+Camera LoadCameraFileStrict(const std::string& path) {
+  YamlMap map(LoadYamlFile(path), path);
+  for (const char* key : {"width", "height"}) {
+    if (!map.Has(key)) map.Fail(key, "is required");
+  }
+  if (!map.Has("K")) {
+    for (const char* key : {"fx", "fy", "cx", "cy"}) {
+      if (!map.Has(key)) map.Fail(key, "is required (or give K)");
+    }
+  }
+  if (!map.Has("camera_from_world") && !map.Has("look_at")) {
+    map.Fail("camera_from_world", "is required (or give look_at)");
+  }
+  Camera camera = ParseCamera(map);
+  camera.Check(path);
+  return camera;
+}
+
+}  // namespace qmocap::pf

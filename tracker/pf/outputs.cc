@@ -1,0 +1,138 @@
+#include "tracker/pf/outputs.h"
+
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "tracker/model/error.h"
+#include "tracker/model/sequence.h"
+
+namespace qmocap::pf {
+namespace {
+
+constexpr double kToDeg = 180.0 / std::numbers::pi;
+constexpr double kToCm = 100.0;
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+void Offset(std::ostringstream& o, const std::string& indent, double x,
+            double y, double z) {
+  o << indent << "OFFSET " << Num(x * kToCm) << " " << Num(y * kToCm) << " "
+    << Num(z * kToCm) << "\n";
+}
+
+}  // namespace
+
+std::string MotionToBvh(const Model& model, const PoseTable& table,
+                        double fps) {
+  std::ostringstream o;
+  o << "HIERARCHY\n";
+  o << "ROOT torso\n{\n";
+  Offset(o, "  ", 0, 0, 0);
+  o << "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+       "Yrotation\n";
+  for (Side side : kSides) {
+    const std::string p = side == Side::kRight ? "r_" : "l_";
+    const ArmDims& arm = model.arms[static_cast<int>(side)];
+    const Eigen::Vector3d sh = model.ShoulderInWorld(side);
+    o << "  JOINT " << p << "shoulder\n  {\n";
+    Offset(o, "    ", sh.x(), sh.y(), sh.z());
+    o << "    CHANNELS 3 Xrotation Zrotation Yrotation\n";
+    o << "    JOINT " << p << "elbow\n    {\n";
+    Offset(o, "      ", 0, -arm.upper_arm.length, 0);
+    o << "      CHANNELS 1 Xrotation\n";
+    o << "      JOINT " << p << "wrist\n      {\n";
+    Offset(o, "        ", 0, -arm.forearm.length, 0);
+    o << "        CHANNELS 3 Zrotation Xrotation Yrotation\n";
+    o << "        End Site\n        {\n";
+    Offset(o, "          ", 0, -arm.hand.length, 0);
+    o << "        }\n      }\n    }\n  }\n";
+  }
+  o << "}\n";
+  o << "MOTION\n";
+  o << "Frames: " << table.poses.size() << "\n";
+  o << "Frame Time: " << Num(1.0 / fps) << "\n";
+  for (const Pose& x : table.poses) {
+    o << "0 0 0 0 0 0";
+    for (Side side : kSides) {
+      const double s = side == Side::kRight ? -1.0 : 1.0;
+      const int d = FirstDof(side);
+      o << " " << Num(-x[d] * kToDeg) << " " << Num(s * x[d + 1] * kToDeg)
+        << " " << Num(-s * x[d + 2] * kToDeg);
+      o << " " << Num(-x[d + 3] * kToDeg);
+      o << " 0 0 0";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+void DrawContours(const ProjectedModel& projection, cv::Mat* bgr) {
+  static const cv::Scalar kColours[kNumParts] = {
+      {200, 200, 200}, {200, 200, 200}, {0, 0, 255},   {0, 128, 255},
+      {0, 255, 255},   {255, 0, 0},     {255, 128, 0}, {255, 255, 0}};
+  constexpr int kShift = 4;
+  constexpr double kScale = 1 << kShift;
+  for (const ContourSegment& s : projection.visible) {
+    const cv::Scalar c = s.part >= 0 && s.part < kNumParts
+                             ? kColours[s.part]
+                             : cv::Scalar(0, 255, 0);
+    if (!s.a.allFinite() || !s.b.allFinite()) continue;
+    if (s.a.cwiseAbs().maxCoeff() > 1e5 || s.b.cwiseAbs().maxCoeff() > 1e5)
+      continue;
+    cv::line(*bgr,
+             cv::Point(static_cast<int>(std::lround(s.a.x() * kScale)),
+                       static_cast<int>(std::lround(s.a.y() * kScale))),
+             cv::Point(static_cast<int>(std::lround(s.b.x() * kScale)),
+                       static_cast<int>(std::lround(s.b.y() * kScale))),
+             c, 2, cv::LINE_AA, kShift);
+  }
+}
+
+OverlayWriter::OverlayWriter(const std::filesystem::path& out_dir, double fps,
+                             int width, int height)
+    : dir_(out_dir) {
+  const std::filesystem::path video = out_dir / "overlay.mp4";
+  bool ok = false;
+  try {
+    ok = writer_.open(video.string(),
+                      cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                      fps > 0 ? fps : 15.0, cv::Size(width, height), true);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (ok && writer_.isOpened()) {
+    target_ = "overlay.mp4";
+  } else {
+    writer_.release();
+    std::error_code ec;
+    std::filesystem::remove(video, ec);
+    std::filesystem::create_directories(out_dir / "overlay");
+    target_ = "overlay";
+  }
+}
+
+void OverlayWriter::Write(const cv::Mat& bgr) {
+  if (writer_.isOpened()) {
+    writer_.write(bgr);
+  } else {
+    const std::filesystem::path p = dir_ / "overlay" / FrameFileName(next_);
+    if (!cv::imwrite(p.string(), bgr, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+      throw InputError(p.string(), "", "cannot write overlay frame");
+    }
+  }
+  ++next_;
+}
+
+void OverlayWriter::Close() {
+  if (writer_.isOpened()) writer_.release();
+}
+
+}  // namespace qmocap::pf

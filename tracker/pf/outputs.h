@@ -1,0 +1,49 @@
+// Outputs of qmocap-track besides estimate.csv: the motion as BVH and the
+// overlay of the estimated model contours on the input (the paper's Fig. 4).
+#ifndef QMOCAP_TRACKER_PF_OUTPUTS_H_
+#define QMOCAP_TRACKER_PF_OUTPUTS_H_
+
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+
+#include "tracker/model/model.h"
+#include "tracker/model/pose_csv.h"
+#include "tracker/model/projection.h"
+
+namespace qmocap::pf {
+
+// BVH of `table` on a skeleton torso -> {r,l}_shoulder -> elbow -> wrist ->
+// end site at the hand tip, offsets in centimetres from the model. The
+// shoulder has channels "Xrotation Zrotation Yrotation" holding
+// (-flex, s abd, -s rot) in degrees (s = -1 right, +1 left) and the elbow
+// "Xrotation" holding -elbow, which is exactly the rotation chain of
+// kinematics.h; the root and the wrists carry zero channels.
+std::string MotionToBvh(const Model& model, const PoseTable& table, double fps);
+
+// Draws the visible contour segments on `bgr` (in place), coloured by part.
+void DrawContours(const ProjectedModel& projection, cv::Mat* bgr);
+
+// Overlay sink: overlay.mp4 through cv::VideoWriter when an encoder opens,
+// otherwise overlay/000000.png ...
+class OverlayWriter {
+ public:
+  OverlayWriter(const std::filesystem::path& out_dir, double fps, int width,
+                int height);
+  void Write(const cv::Mat& bgr);
+  void Close();
+  // The file or folder written, relative to out_dir.
+  const std::string& target() const { return target_; }
+
+ private:
+  std::filesystem::path dir_;
+  cv::VideoWriter writer_;
+  std::string target_;
+  int next_ = 0;
+};
+
+}  // namespace qmocap::pf
+
+#endif  // QMOCAP_TRACKER_PF_OUTPUTS_H_

@@ -1,0 +1,357 @@
+#include "tracker/pf/particle_filter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "tracker/model/error.h"
+#include "tracker/pf/rng.h"
+
+namespace qmocap::pf {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+// Stream ids that are not particle indices.
+constexpr std::uint64_t kResampleStream = 0xffffffffULL;
+
+void Require(bool ok, const std::string& source, const std::string& field,
+             const std::string& message) {
+  if (!ok) throw InputError(source, field, message);
+}
+
+}  // namespace
+
+std::array<double, kNumDofs> ParticleFilterOptions::UniformNoise(double sigma) {
+  std::array<double, kNumDofs> a;
+  a.fill(sigma);
+  return a;
+}
+
+void ParticleFilterOptions::Check(const std::string& source) const {
+  Require(particles > 0, source, "particles",
+          "must be > 0, got " + std::to_string(particles));
+  Require(std::isfinite(ess_threshold) && ess_threshold >= 0.0 &&
+              ess_threshold <= 1.0,
+          source, "filter.ess_threshold", "must be in [0, 1]");
+  Require(std::isfinite(ar_damping) && ar_damping >= 0.0 && ar_damping <= 1.0,
+          source, "filter.ar_damping", "must be in [0, 1]");
+  for (int i = 0; i < kNumDofs; ++i) {
+    Require(std::isfinite(process_noise[i]) && process_noise[i] >= 0.0, source,
+            "filter.process_noise_deg." + std::string(kDofNames[i]),
+            "must be finite and >= 0");
+  }
+  Require(std::isfinite(estimate_fraction) && estimate_fraction >= 0.0 &&
+              estimate_fraction <= 1.0,
+          source, "filter.estimate_fraction", "must be in [0, 1]");
+  Require(std::isfinite(estimate_noise_scale) && estimate_noise_scale >= 0.0,
+          source, "filter.estimate_noise_scale", "must be finite and >= 0");
+  Require(layers >= 1 && layers <= 20, source, "filter.layers",
+          "must be in [1, 20], got " + std::to_string(layers));
+  Require(std::isfinite(anneal_rate) && anneal_rate > 0.0 && anneal_rate <= 1.0,
+          source, "filter.anneal_rate", "must be in (0, 1]");
+  Require(
+      std::isfinite(anneal_noise) && anneal_noise > 0.0 && anneal_noise <= 1.0,
+      source, "filter.anneal_noise", "must be in (0, 1]");
+}
+
+void SystematicResample(const std::vector<double>& w, double u0, int n,
+                        std::vector<int>* ancestors) {
+  ancestors->resize(n);
+  const int m = static_cast<int>(w.size());
+  double cumulative = w.empty() ? 0.0 : w[0];
+  int j = 0;
+  for (int i = 0; i < n; ++i) {
+    const double u = (u0 + i) / n;
+    while (u > cumulative && j + 1 < m) cumulative += w[++j];
+    (*ancestors)[i] = j;
+  }
+}
+
+double CircularMean(const std::vector<double>& angles,
+                    const std::vector<double>& w) {
+  double s = 0.0, c = 0.0;
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    s += w[i] * std::sin(angles[i]);
+    c += w[i] * std::cos(angles[i]);
+  }
+  return std::atan2(s, c);
+}
+
+ParticleFilter::ParticleFilter(const Model& model,
+                               ParticleFilterOptions options, ThreadPool* pool)
+    : model_(model), options_(options), pool_(pool) {
+  options_.Check();
+  const int n = options_.particles;
+  x_.assign(n, Pose::Zero());
+  x_prev_.assign(n, Pose::Zero());
+  scratch_x_.assign(n, Pose::Zero());
+  scratch_prev_.assign(n, Pose::Zero());
+  cost_.assign(n, 0.0);
+  log_w_.assign(n, -std::log(static_cast<double>(n)));
+  w_.assign(n, 1.0 / n);
+  shared_cost_.assign(n, 0.0);
+  for (int s = 0; s < 2; ++s) {
+    arm_cost_[s].assign(n, 0.0);
+    arm_log_w_[s].assign(n, 0.0);
+    arm_w_[s].assign(n, 1.0 / n);
+  }
+  ancestors_.reserve(n);
+}
+
+void ParticleFilter::Initialise(const Pose& pose) {
+  initial_ = model_.Clamp(pose);
+  estimate_ = initial_;
+  const int n = options_.particles;
+  std::fill(x_.begin(), x_.end(), initial_);
+  std::fill(x_prev_.begin(), x_prev_.end(), initial_);
+  std::fill(log_w_.begin(), log_w_.end(), -std::log(static_cast<double>(n)));
+  std::fill(w_.begin(), w_.end(), 1.0 / n);
+}
+
+Pose ParticleFilter::Reflect(Pose p) const {
+  for (int d = 0; d < kNumDofs; ++d) {
+    if (model_.fixed[d]) {
+      p[d] = initial_[d];
+      continue;
+    }
+    const double lo = model_.limits[d].min, hi = model_.limits[d].max;
+    if (p[d] > hi) p[d] = 2.0 * hi - p[d];
+    if (p[d] < lo) p[d] = 2.0 * lo - p[d];
+    p[d] = std::clamp(p[d], lo, hi);
+  }
+  return p;
+}
+
+void ParticleFilter::Predict(int frame) {
+  const double a = options_.ar_damping;
+  const double fraction = options_.estimate_fraction;
+  pool_->ParallelFor(options_.particles, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      Stream rng(StreamKey(options_.seed, static_cast<std::uint64_t>(frame), 0,
+                           static_cast<std::uint64_t>(i)));
+      Pose next;
+      const bool from_estimate = fraction > 0.0 && rng.Uniform() < fraction;
+      if (from_estimate) {
+        for (int d = 0; d < kNumDofs; ++d) {
+          next[d] = estimate_[d] + options_.estimate_noise_scale *
+                                       options_.process_noise[d] * rng.Normal();
+        }
+        x_prev_[i] = estimate_;
+      } else {
+        for (int d = 0; d < kNumDofs; ++d) {
+          next[d] = x_[i][d] + a * (x_[i][d] - x_prev_[i][d]) +
+                    options_.process_noise[d] * rng.Normal();
+        }
+        x_prev_[i] = x_[i];
+      }
+      x_[i] = Reflect(next);
+    }
+  });
+}
+
+void ParticleFilter::Diffuse(int frame, int layer) {
+  const double scale = std::pow(options_.anneal_noise, layer);
+  pool_->ParallelFor(options_.particles, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      Stream rng(StreamKey(options_.seed, static_cast<std::uint64_t>(frame),
+                           static_cast<std::uint64_t>(layer),
+                           static_cast<std::uint64_t>(i)));
+      Pose next = x_[i];
+      for (int d = 0; d < kNumDofs; ++d) {
+        next[d] += scale * options_.process_noise[d] * rng.Normal();
+      }
+      x_[i] = Reflect(next);
+    }
+  });
+}
+
+void ParticleFilter::Evaluate(ParticleCost* cost) {
+  if (!options_.partitioned) {
+    pool_->ParallelFor(options_.particles, [&](int begin, int end, int worker) {
+      for (int i = begin; i < end; ++i) cost_[i] = cost->Cost(x_[i], worker);
+    });
+    return;
+  }
+  pool_->ParallelFor(options_.particles, [&](int begin, int end, int worker) {
+    std::array<double, 2> arm;
+    for (int i = begin; i < end; ++i) {
+      cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
+      arm_cost_[0][i] = arm[0];
+      arm_cost_[1][i] = arm[1];
+      cost_[i] = shared_cost_[i] + arm[0] + arm[1];
+    }
+  });
+}
+
+double ParticleFilter::Normalise(std::vector<double>* log_w,
+                                 std::vector<double>* w) {
+  const int n = static_cast<int>(log_w->size());
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan((*log_w)[i])) {
+      (*log_w)[i] = -std::numeric_limits<double>::infinity();
+    }
+    best = std::max(best, (*log_w)[i]);
+  }
+  if (!std::isfinite(best)) {
+    // Every particle impossible: fall back to uniform weights.
+    std::fill(w->begin(), w->end(), 1.0 / n);
+    std::fill(log_w->begin(), log_w->end(), -std::log(static_cast<double>(n)));
+    return n;
+  }
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    (*w)[i] = std::exp((*log_w)[i] - best);
+    sum += (*w)[i];
+  }
+  double sum_sq = 0.0;
+  const double log_sum = std::log(sum);
+  for (int i = 0; i < n; ++i) {
+    (*w)[i] /= sum;
+    sum_sq += (*w)[i] * (*w)[i];
+    (*log_w)[i] = (*log_w)[i] - best - log_sum;
+  }
+  return 1.0 / sum_sq;
+}
+
+double ParticleFilter::Weigh(double beta, bool accumulate) {
+  const int n = options_.particles;
+  auto finite = [](double c) {
+    return std::isnan(c) ? std::numeric_limits<double>::infinity() : c;
+  };
+  if (options_.partitioned) {
+    for (int a = 0; a < 2; ++a) {
+      for (int i = 0; i < n; ++i) {
+        arm_log_w_[a][i] =
+            (accumulate ? log_w_[i] : 0.0) -
+            beta * (finite(arm_cost_[a][i]) + finite(shared_cost_[i]));
+      }
+      Normalise(&arm_log_w_[a], &arm_w_[a]);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    log_w_[i] = (accumulate ? log_w_[i] : 0.0) - beta * finite(cost_[i]);
+  }
+  return Normalise(&log_w_, &w_);
+}
+
+void ParticleFilter::ComputeEstimate() {
+  const int n = options_.particles;
+  if (options_.estimate == EstimateMode::kMap) {
+    if (options_.partitioned) {
+      for (int a = 0; a < 2; ++a) {
+        int best = 0;
+        for (int i = 1; i < n; ++i) {
+          if (arm_w_[a][i] > arm_w_[a][best]) best = i;
+        }
+        estimate_.segment<kDofsPerArm>(a * kDofsPerArm) =
+            x_[best].segment<kDofsPerArm>(a * kDofsPerArm);
+      }
+    } else {
+      int best = 0;
+      for (int i = 1; i < n; ++i) {
+        if (w_[i] > w_[best]) best = i;
+      }
+      estimate_ = x_[best];
+    }
+  } else {
+    for (int d = 0; d < kNumDofs; ++d) {
+      const std::vector<double>& w =
+          options_.partitioned ? arm_w_[d / kDofsPerArm] : w_;
+      double s = 0.0, c = 0.0;
+      for (int i = 0; i < n; ++i) {
+        s += w[i] * std::sin(x_[i][d]);
+        c += w[i] * std::cos(x_[i][d]);
+      }
+      estimate_[d] = std::atan2(s, c);
+    }
+  }
+  for (int d = 0; d < kNumDofs; ++d) {
+    if (model_.fixed[d]) estimate_[d] = initial_[d];
+  }
+}
+
+void ParticleFilter::Resample(int frame, int layer) {
+  const int n = options_.particles;
+  Stream rng(StreamKey(options_.seed, static_cast<std::uint64_t>(frame),
+                       static_cast<std::uint64_t>(layer), kResampleStream));
+  if (options_.partitioned) {
+    // One offset per arm, both from the same stream.
+    SystematicResample(arm_w_[0], rng.Uniform(), n, &arm_ancestors_[0]);
+    SystematicResample(arm_w_[1], rng.Uniform(), n, &arm_ancestors_[1]);
+    for (int i = 0; i < n; ++i) {
+      for (int a = 0; a < 2; ++a) {
+        const int j = arm_ancestors_[a][i];
+        scratch_x_[i].segment<kDofsPerArm>(a * kDofsPerArm) =
+            x_[j].segment<kDofsPerArm>(a * kDofsPerArm);
+        scratch_prev_[i].segment<kDofsPerArm>(a * kDofsPerArm) =
+            x_prev_[j].segment<kDofsPerArm>(a * kDofsPerArm);
+      }
+    }
+    for (int a = 0; a < 2; ++a) {
+      std::fill(arm_w_[a].begin(), arm_w_[a].end(), 1.0 / n);
+    }
+  } else {
+    SystematicResample(w_, rng.Uniform(), n, &ancestors_);
+    for (int i = 0; i < n; ++i) {
+      scratch_x_[i] = x_[ancestors_[i]];
+      scratch_prev_[i] = x_prev_[ancestors_[i]];
+    }
+  }
+  x_.swap(scratch_x_);
+  x_prev_.swap(scratch_prev_);
+  std::fill(w_.begin(), w_.end(), 1.0 / n);
+  std::fill(log_w_.begin(), log_w_.end(), -std::log(static_cast<double>(n)));
+}
+
+FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
+                                       bool measure) {
+  FilterStepSummary summary;
+  auto t0 = std::chrono::steady_clock::now();
+  Predict(frame);
+  if (!measure) {
+    ComputeEstimate();
+    double sum_sq = 0.0;
+    for (double w : w_) sum_sq += w * w;
+    summary.ess = 1.0 / sum_sq;
+    summary.resampling_ms = MsSince(t0);
+    return summary;
+  }
+  summary.resampling_ms += MsSince(t0);
+  const int layers = options_.layers;
+  double ess = 0.0;
+  for (int l = 0; l < layers; ++l) {
+    if (l > 0) {
+      t0 = std::chrono::steady_clock::now();
+      Resample(frame, l);
+      Diffuse(frame, l);
+      summary.resampling_ms += MsSince(t0);
+    }
+    t0 = std::chrono::steady_clock::now();
+    Evaluate(cost);
+    summary.weighting_ms += MsSince(t0);
+    t0 = std::chrono::steady_clock::now();
+    const double beta = std::pow(options_.anneal_rate, layers - 1 - l);
+    ess = Weigh(beta, l == 0);
+    summary.resampling_ms += MsSince(t0);
+  }
+  t0 = std::chrono::steady_clock::now();
+  summary.min_cost = *std::min_element(cost_.begin(), cost_.end());
+  summary.ess = ess;
+  ComputeEstimate();
+  if (options_.resample == ResampleMode::kAlways ||
+      ess < options_.ess_threshold * options_.particles) {
+    Resample(frame, layers);
+    summary.resampled = true;
+  }
+  summary.resampling_ms += MsSince(t0);
+  return summary;
+}
+
+}  // namespace qmocap::pf

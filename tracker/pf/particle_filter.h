@@ -1,0 +1,157 @@
+// SIR particle filter over the model's joint angles (section IV).
+//
+// State of a particle: [x_k, x_{k-1}] (eq. 11). Prediction is the damped
+// second-order auto-regression
+//   x_{k+1} = x_k + a (x_k - x_{k-1}) + w,   w ~ N(0, diag(sigma^2)),
+// i.e. A = [[(1+a) I, -a I], [I, 0]] in eq. (11), with per-DOF noise sigma,
+// reflected into the joint limits; fixed DOFs keep their initial value.
+// Weights are kept in the log domain (eq. 16 is exp(-cost)), so sharp costs
+// and many particles never underflow.
+//
+// Beyond the paper, both off by default except where noted:
+//   * `estimate_fraction`: a fraction of the particles is drawn around the
+//     previous estimate instead of from its own dynamics (recovers from
+//     drift);
+//   * `layers` > 1: annealed layers (Deutscher et al., ref. [7]) - weight with
+//     cost * beta_l, resample, diffuse with shrinking noise, repeat.
+//
+// Determinism: every particle draws from its own stream keyed by
+// (seed, frame, layer, particle); costs are evaluated in parallel into
+// per-particle slots; every sum and the resampling run on one thread in
+// particle order. Same seed, same output, whatever the thread count.
+#ifndef QMOCAP_TRACKER_PF_PARTICLE_FILTER_H_
+#define QMOCAP_TRACKER_PF_PARTICLE_FILTER_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tracker/model/dof.h"
+#include "tracker/model/model.h"
+#include "tracker/pf/thread_pool.h"
+
+namespace qmocap::pf {
+
+// The measurement: cost (minus log-likelihood, eq. 16) of a pose.
+class ParticleCost {
+ public:
+  virtual ~ParticleCost() = default;
+  // Called by worker `worker` (0 .. threads-1) only; calls with distinct
+  // workers run concurrently, so per-worker scratch must be indexed by it.
+  virtual double Cost(const Pose& pose, int worker) = 0;
+  // The cost split into the terms of each arm alone and the rest (shared
+  // terms, e.g. arm-against-arm collision): Cost = shared + arm[0] + arm[1].
+  // Used by partitioned resampling; the default puts everything in shared.
+  virtual void CostParts(const Pose& pose, int worker, double* shared,
+                         std::array<double, 2>* arm) {
+    *shared = Cost(pose, worker);
+    *arm = {0.0, 0.0};
+  }
+};
+
+enum class ResampleMode { kAlways, kEss };
+enum class EstimateMode { kMean, kMap };
+
+struct ParticleFilterOptions {
+  int particles = 500;
+  std::uint64_t seed = 1;
+  ResampleMode resample = ResampleMode::kAlways;
+  // With kEss: resample when ESS < ess_threshold * particles.
+  double ess_threshold = 0.5;
+  EstimateMode estimate = EstimateMode::kMean;
+  // Velocity factor a of the AR(2) model (0: random walk, 1: constant
+  // velocity).
+  double ar_damping = 0.5;
+  // Per-DOF standard deviation of w, radians.
+  std::array<double, kNumDofs> process_noise = UniformNoise(0.05);
+  // Fraction of particles drawn around the previous estimate (beyond-paper).
+  double estimate_fraction = 0.0;
+  // Noise of those particles, as a multiple of process_noise.
+  double estimate_noise_scale = 1.0;
+  // Annealing layers (beyond-paper; 1 = plain SIR).
+  int layers = 1;
+  // Layer l (0-based, of L) weights with beta_l = anneal_rate^(L-1-l).
+  double anneal_rate = 0.5;
+  // Noise of the diffusion before layer l >= 1: process_noise *
+  // anneal_noise^l.
+  double anneal_noise = 0.5;
+  // Partitioned resampling (beyond-paper, MacCormick and Isard's partitioned
+  // sampling applied to the two arms): each arm's DOFs are resampled by the
+  // weights of that arm's own cost terms plus the shared ones, so a particle
+  // with a good right arm and a bad left arm passes on its right arm. The
+  // estimate of each arm is the mean under that arm's weights.
+  bool partitioned = true;
+
+  static std::array<double, kNumDofs> UniformNoise(double sigma);
+  // Throws InputError naming the field (with `source` as file).
+  void Check(const std::string& source = "tracker config") const;
+};
+
+struct FilterStepSummary {
+  double ess = 0.0;  // effective sample size after weighting, 1/sum(w^2)
+  bool resampled = false;
+  double min_cost = 0.0;
+  double weighting_ms = 0.0;
+  double resampling_ms = 0.0;  // prediction, normalisation and resampling
+};
+
+class ParticleFilter {
+ public:
+  // `pool` must outlive the filter; costs are evaluated on its workers.
+  ParticleFilter(const Model& model, ParticleFilterOptions options,
+                 ThreadPool* pool);
+
+  // All particles at `pose` (clamped to the limits) with zero velocity.
+  void Initialise(const Pose& pose);
+
+  // One frame: predict, then (if `measure`) weight by `cost`, estimate and
+  // resample. Without a measurement the filter only predicts (a skipped
+  // frame) and the estimate is the mean of the prediction.
+  FilterStepSummary Step(int frame, ParticleCost* cost, bool measure = true);
+
+  const Pose& estimate() const { return estimate_; }
+  int size() const { return options_.particles; }
+  const std::vector<Pose>& particles() const { return x_; }
+  // Normalised weights (sum 1).
+  const std::vector<double>& weights() const { return w_; }
+  const ParticleFilterOptions& options() const { return options_; }
+
+ private:
+  void Predict(int frame);
+  void Diffuse(int frame, int layer);
+  void Evaluate(ParticleCost* cost);
+  // log_w_ += -beta * cost_, normalise into w_ (and the arms' weights);
+  // returns ESS.
+  double Weigh(double beta, bool accumulate);
+  static double Normalise(std::vector<double>* log_w, std::vector<double>* w);
+  void ComputeEstimate();
+  void Resample(int frame, int layer);
+  Pose Reflect(Pose p) const;
+
+  Model model_;
+  ParticleFilterOptions options_;
+  ThreadPool* pool_;
+  Pose initial_ = Pose::Zero();
+  Pose estimate_ = Pose::Zero();
+  std::vector<Pose> x_, x_prev_;
+  std::vector<Pose> scratch_x_, scratch_prev_;
+  std::vector<double> cost_, log_w_, w_;
+  std::vector<double> shared_cost_;
+  std::array<std::vector<double>, 2> arm_cost_, arm_log_w_, arm_w_;
+  std::vector<int> ancestors_;
+  std::array<std::vector<int>, 2> arm_ancestors_;
+};
+
+// Systematic resampling: `n` ancestor indices for normalised weights `w`,
+// with the single uniform offset u0 in [0, 1).
+void SystematicResample(const std::vector<double>& w, double u0, int n,
+                        std::vector<int>* ancestors);
+
+// Weighted circular mean of one angle (atan2 of weighted sin and cos sums).
+double CircularMean(const std::vector<double>& angles,
+                    const std::vector<double>& w);
+
+}  // namespace qmocap::pf
+
+#endif  // QMOCAP_TRACKER_PF_PARTICLE_FILTER_H_

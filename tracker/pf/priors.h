@@ -1,0 +1,63 @@
+// The observation-free terms of the measurement model:
+//   * eq. (14), stabilisation: f_s = k_s ||x_def - x||^2 over the free DOFs,
+//     x_def the model's rest pose or the last estimate;
+//   * eq. (15), collision: f_c = 1 when two non-adjacent parts interpenetrate
+//     by more than a margin, else 0. Arm parts are capsules (segment + the
+//     larger radius); the torso is its elliptic truncated cone and the head
+//     its ellipsoid, both inflated by the capsule radius. Tested pairs: the
+//     forearm and hand of each arm against the torso; every arm part against
+//     the head; every part of one arm against every part of the other. The
+//     upper arm against the torso is adjacent (the shoulder) and not tested.
+#ifndef QMOCAP_TRACKER_PF_PRIORS_H_
+#define QMOCAP_TRACKER_PF_PRIORS_H_
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+#include "tracker/model/dof.h"
+#include "tracker/model/kinematics.h"
+#include "tracker/model/model.h"
+
+namespace qmocap::pf {
+
+struct StabilisationOptions {
+  double k_s = 1.0;               // eq. (14)
+  bool to_last_estimate = false;  // x_def: the last estimate, not rest_pose
+  // Beyond-paper: k_ext min(0, shoulder_flex)^2 per free arm, a weak prior
+  // against shoulder extension (the arm swung behind the body plane). From a
+  // camera in front, an arm swung forward by t and one swung back by t
+  // project almost alike; people gesture in front of the body. 0 = off.
+  double extension_k = 20.0;
+  void Check(const std::string& source = "tracker config") const;
+};
+
+double StabilisationCost(const Pose& pose, const Pose& x_def,
+                         const std::array<bool, kNumDofs>& fixed, double k_s);
+
+// extension_k min(0, flex)^2 for the shoulder flexion of `side`.
+double ExtensionCost(const Pose& pose, Side side, double extension_k);
+
+struct CollisionOptions {
+  // Interpenetration tolerated before f_c = 1 (metres): the model's shapes
+  // are approximate and real limbs touch.
+  double margin_m = 0.03;
+  int torso_samples = 6;  // points per capsule tested against torso and head
+  void Check(const std::string& source = "tracker config") const;
+};
+
+// Distance between segments p0-p1 and q0-q1.
+double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+
+enum class CollisionKind { kNone, kArmArm, kArmTorso, kArmHead };
+
+// eq. (15): true when the pose in `kin` collides; `kind` (optional) says
+// which test fired first.
+bool InCollision(const Model& model, const Kinematics& kin,
+                 const CollisionOptions& options,
+                 CollisionKind* kind = nullptr);
+
+}  // namespace qmocap::pf
+
+#endif  // QMOCAP_TRACKER_PF_PRIORS_H_

@@ -1,0 +1,275 @@
+#include "tracker/pf/tracker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <future>
+
+#include "tracker/model/error.h"
+#include "tracker/model/kinematics.h"
+#include "tracker/model/progress.h"
+#include "tracker/model/version.h"
+#include "tracker/pf/colour_cost.h"
+#include "tracker/pf/features.h"
+#include "tracker/pf/likelihood.h"
+#include "tracker/pf/outputs.h"
+#include "tracker/pf/particle_filter.h"
+#include "tracker/pf/thread_pool.h"
+
+namespace qmocap::pf {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// One frame read ahead on another thread, so decoding overlaps compute.
+class Prefetcher {
+ public:
+  explicit Prefetcher(FrameSource* source) : source_(source) { Schedule(); }
+  ~Prefetcher() {
+    if (pending_.valid()) pending_.wait();
+  }
+  // The next frame: true and `bgr` set, false at the end; rethrows a
+  // BadFrameError of that frame.
+  bool Next(cv::Mat* bgr) {
+    Result r = pending_.get();
+    if (!r.more) return false;
+    Schedule();
+    if (r.error) std::rethrow_exception(r.error);
+    *bgr = std::move(r.frame);
+    return true;
+  }
+
+ private:
+  struct Result {
+    bool more = false;
+    cv::Mat frame;
+    std::exception_ptr error;
+  };
+  void Schedule() {
+    pending_ = std::async(std::launch::async, [this] {
+      Result r;
+      try {
+        r.more = source_->Next(&r.frame);
+      } catch (const BadFrameError&) {
+        r.more = true;
+        r.error = std::current_exception();
+      }
+      return r;
+    });
+  }
+  FrameSource* source_;
+  std::future<Result> pending_;
+};
+
+}  // namespace
+
+void TrackRunOptions::Check() const {
+  config.Check();
+  if (threads <= 0 || threads > 256) {
+    throw InputError("", "--threads",
+                     "must be in 1..256, got " + std::to_string(threads));
+  }
+}
+
+TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
+  options.Check();
+  const TrackerConfig& config = options.config;
+  const Model& model = setup->model;
+  const Camera& camera = setup->camera;
+  TrackSummary summary;
+
+  ThreadPool pool(options.threads);
+  FeatureExtractor extractor(config.features);
+  Likelihood likelihood(model, camera, config.likelihood, options.threads);
+  ParticleFilter filter(model, config.filter, &pool);
+  filter.Initialise(setup->initial);
+
+  std::unique_ptr<OverlayWriter> overlay;
+  if (!options.overlay_dir.empty()) {
+    overlay = std::make_unique<OverlayWriter>(options.overlay_dir, setup->fps,
+                                              camera.width, camera.height);
+    summary.overlay_target = overlay->target();
+  }
+
+  const int total = setup->frames->count();
+  Progress progress("track", std::max(total, 0), options.quiet);
+  Prefetcher reader(setup->frames.get());
+  ImageFeatures features;
+  cv::Mat frame, canvas;
+
+  // Frame 0: the initialisation.
+  {
+    bool have = false;
+    try {
+      have = reader.Next(&frame);
+    } catch (const BadFrameError& e) {
+      throw InputError(e.file(), e.field(),
+                       std::string(e.what()) +
+                           " (frame 0 holds the initialisation and cannot be "
+                           "skipped)");
+    }
+    if (!have) {
+      throw InputError(setup->frames->name(), "", "has no frames");
+    }
+    const Clock::time_point t0 = Clock::now();
+    extractor.Compute(frame, &features, &pool);
+    FrameStat stat;
+    stat.features_ms = MsSince(t0);
+    const Kinematics kin = ForwardKinematics(model, filter.estimate());
+    std::array<std::optional<cv::Rect>, 2> rects = setup->hand_rect;
+    if (!rects[0] && !rects[1]) {
+      for (Side s : kSides) {
+        const cv::Rect r = HandRectFromPose(model, kin, camera, s);
+        if (r.area() > 0) rects[static_cast<int>(s)] = r;
+      }
+    }
+    std::array<std::optional<ColourHistogram>, 2> refs;
+    for (Side s : kSides) {
+      const int i = static_cast<int>(s);
+      if (rects[i]) {
+        refs[i] =
+            HistogramOfRect(features.bins, features.colour_bins, *rects[i]);
+        summary.reference_rect[i] = *rects[i];
+      }
+    }
+    for (Side s : kSides) {
+      const int i = static_cast<int>(s);
+      const std::optional<ColourHistogram>& ref =
+          refs[i] ? refs[i] : refs[1 - i];
+      if (ref && ref->count > 0) likelihood.SetReference(s, *ref);
+    }
+    stat.ms = MsSince(t0);
+    stat.ess = filter.size();
+    summary.frames.push_back(stat);
+    summary.estimate.frames.push_back(0);
+    summary.estimate.poses.push_back(filter.estimate());
+    if (overlay) {
+      frame.copyTo(canvas);
+      DrawContours(likelihood.Project(filter.estimate()), &canvas);
+      overlay->Write(canvas);
+    }
+    progress.Update(1);
+  }
+
+  for (int k = 1;; ++k) {
+    bool bad = false;
+    try {
+      if (!reader.Next(&frame)) break;
+    } catch (const BadFrameError&) {
+      if (!options.skip_bad_frames) throw;
+      bad = true;
+    }
+    FrameStat stat;
+    stat.frame = k;
+    const Clock::time_point t0 = Clock::now();
+    FilterStepSummary step;
+    if (bad) {
+      step = filter.Step(k, &likelihood, false);
+      stat.skipped = true;
+      summary.skipped_frames.push_back(k);
+    } else {
+      extractor.Compute(frame, &features, &pool);
+      stat.features_ms = MsSince(t0);
+      const Pose x_def = config.likelihood.prior.to_last_estimate
+                             ? filter.estimate()
+                             : model.rest_pose;
+      likelihood.SetFrame(&features, x_def);
+      step = filter.Step(k, &likelihood, true);
+    }
+    stat.weighting_ms = step.weighting_ms;
+    stat.resampling_ms = step.resampling_ms;
+    stat.ess = step.ess;
+    stat.min_cost = step.min_cost;
+    stat.ms = MsSince(t0);
+    summary.frames.push_back(stat);
+    summary.estimate.frames.push_back(k);
+    summary.estimate.poses.push_back(filter.estimate());
+    if (overlay) {
+      if (bad) {
+        canvas = cv::Mat::zeros(camera.height, camera.width, CV_8UC3);
+      } else {
+        frame.copyTo(canvas);
+      }
+      DrawContours(likelihood.Project(filter.estimate()), &canvas);
+      overlay->Write(canvas);
+    }
+    char extra[64];
+    std::snprintf(extra, sizeof(extra), "ESS %.0f", step.ess);
+    progress.Update(k + 1, extra);
+  }
+  if (overlay) overlay->Close();
+
+  double total_ms = 0.0;
+  std::vector<double> ms;
+  for (const FrameStat& s : summary.frames) {
+    total_ms += s.ms;
+    ms.push_back(s.ms);
+    summary.features_ms += s.features_ms;
+    summary.weighting_ms += s.weighting_ms;
+    summary.resampling_ms += s.resampling_ms;
+  }
+  std::sort(ms.begin(), ms.end());
+  const std::size_t n = ms.size();
+  summary.ms_per_frame_median =
+      n == 0 ? 0.0 : (n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]));
+  summary.fps = total_ms > 0.0 ? 1000.0 * n / total_ms : 0.0;
+  char extra[96];
+  std::snprintf(extra, sizeof(extra), "%.1f frames/s compute", summary.fps);
+  progress.Finish(extra);
+  return summary;
+}
+
+nlohmann::json RunJson(const TrackSummary& summary,
+                       const TrackRunOptions& options,
+                       const std::string& input) {
+  using nlohmann::json;
+  json per_frame = json::array();
+  for (const FrameStat& s : summary.frames) {
+    per_frame.push_back({{"frame", s.frame},
+                         {"ms", s.ms},
+                         {"ess", s.ess},
+                         {"features_ms", s.features_ms},
+                         {"weighting_ms", s.weighting_ms},
+                         {"resampling_ms", s.resampling_ms},
+                         {"min_cost", s.min_cost},
+                         {"skipped", s.skipped}});
+  }
+  json rects = json::object();
+  for (Side s : kSides) {
+    const cv::Rect& r = summary.reference_rect[static_cast<int>(s)];
+    if (r.area() > 0) {
+      rects[s == Side::kRight ? "right" : "left"] = {r.x, r.y, r.width,
+                                                     r.height};
+    }
+  }
+  const std::size_t n = summary.frames.size();
+  const double per = n > 0 ? 1.0 / n : 0.0;
+  return json{
+      {"version", kVersion},
+      {"input", input},
+      {"seed", options.config.filter.seed},
+      {"threads", options.threads},
+      {"particles", options.config.filter.particles},
+      {"config", ConfigToJson(options.config)},
+      {"frame_count", n},
+      {"fps", summary.fps},
+      {"ms_per_frame_median", summary.ms_per_frame_median},
+      {"per_frame", per_frame},
+      {"skipped_frames", summary.skipped_frames},
+      {"hand_rect", rects},
+      {"overlay", summary.overlay_target},
+      {"timing",
+       {{"features_ms", summary.features_ms * per},
+        {"weighting_ms", summary.weighting_ms * per},
+        {"resampling_ms", summary.resampling_ms * per},
+        {"total_features_ms", summary.features_ms},
+        {"total_weighting_ms", summary.weighting_ms},
+        {"total_resampling_ms", summary.resampling_ms}}},
+  };
+}
+
+}  // namespace qmocap::pf

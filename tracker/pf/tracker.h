@@ -1,0 +1,82 @@
+// The tracking loop: frames in, per-frame estimates and a summary out.
+// Frame 0 carries the manual initialisation (section V): its pose is the
+// initial pose and its image gives the reference colour histogram of the
+// hands. Every later frame: image features once, then one filter step whose
+// particles are weighted in parallel.
+#ifndef QMOCAP_TRACKER_PF_TRACKER_H_
+#define QMOCAP_TRACKER_PF_TRACKER_H_
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tracker/model/camera.h"
+#include "tracker/model/model.h"
+#include "tracker/model/pose_csv.h"
+#include "tracker/pf/config.h"
+#include "tracker/pf/input.h"
+
+namespace qmocap::pf {
+
+struct TrackSetup {
+  Model model;
+  Camera camera;
+  double fps = 15.0;
+  Pose initial = Pose::Zero();
+  // Reference rectangles of the hands in frame 0; when neither is given they
+  // come from the projection of the initial pose (HandRectFromPose).
+  std::array<std::optional<cv::Rect>, 2> hand_rect;
+  std::unique_ptr<FrameSource> frames;
+};
+
+struct TrackRunOptions {
+  TrackerConfig config = TrackerConfig::Defaults();
+  int threads = 1;
+  bool quiet = false;
+  bool skip_bad_frames = false;
+  // Where to write the overlay (empty: no overlay).
+  std::filesystem::path overlay_dir;
+  void Check() const;
+};
+
+struct FrameStat {
+  int frame = 0;
+  double ms = 0.0;  // compute time, frame I/O excluded
+  double features_ms = 0.0;
+  double weighting_ms = 0.0;
+  double resampling_ms = 0.0;
+  double ess = 0.0;
+  double min_cost = 0.0;
+  bool skipped = false;
+};
+
+struct TrackSummary {
+  PoseTable estimate;
+  std::vector<FrameStat> frames;
+  std::vector<int> skipped_frames;
+  double features_ms = 0.0;  // totals
+  double weighting_ms = 0.0;
+  double resampling_ms = 0.0;
+  double fps = 0.0;  // frames / total compute time
+  double ms_per_frame_median = 0.0;
+  std::array<cv::Rect, 2> reference_rect;
+  std::string overlay_target;
+};
+
+// Runs the tracker over all frames of `setup.frames`. Throws InputError for
+// bad input (BadFrameError for a bad frame unless skipping).
+TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options);
+
+// run.json (keys in COMMON.md) for a finished run.
+nlohmann::json RunJson(const TrackSummary& summary,
+                       const TrackRunOptions& options,
+                       const std::string& input);
+
+}  // namespace qmocap::pf
+
+#endif  // QMOCAP_TRACKER_PF_TRACKER_H_

@@ -1,0 +1,306 @@
+// qmocap-track: the particle-filter tracker of section IV.
+//
+//   qmocap-track SEQ_DIR -o OUT_DIR [--config tracker.yaml] [--particles N]
+//                [--threads T] [--seed S] [--overlay] [--bvh] [--force]
+//                [--quiet]
+//   qmocap-track VIDEO_OR_FRAME_FOLDER --camera camera.yaml --init init.yaml
+//                [--model model.yaml] -o OUT_DIR ...
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/core.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tracker/model/error.h"
+#include "tracker/model/kinematics.h"
+#include "tracker/model/model_io.h"
+#include "tracker/model/output.h"
+#include "tracker/model/pose_csv.h"
+#include "tracker/model/sequence.h"
+#include "tracker/model/version.h"
+#include "tracker/pf/config.h"
+#include "tracker/pf/features.h"
+#include "tracker/pf/input.h"
+#include "tracker/pf/likelihood.h"
+#include "tracker/pf/outputs.h"
+#include "tracker/pf/rng.h"
+#include "tracker/pf/tracker.h"
+
+namespace fs = std::filesystem;
+using namespace qmocap;
+using namespace qmocap::pf;
+
+namespace {
+
+struct Flags {
+  std::string input;
+  std::string out;
+  std::string config;
+  std::string camera;
+  std::string model;
+  std::string init;
+  int particles = 0;
+  bool particles_given = false;
+  int threads = 1;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  int frames = 0;  // 0: all
+  bool overlay = false;
+  bool bvh = false;
+  bool force = false;
+  bool quiet = false;
+  bool skip_bad_frames = false;
+  bool benchmark = false;
+};
+
+// At most `limit` frames of another source.
+class LimitedFrames : public FrameSource {
+ public:
+  LimitedFrames(std::unique_ptr<FrameSource> inner, int limit)
+      : inner_(std::move(inner)), limit_(limit) {}
+  int count() const override {
+    const int n = inner_->count();
+    return n < 0 ? limit_ : std::min(n, limit_);
+  }
+  bool Next(cv::Mat* bgr) override {
+    if (read_ >= limit_) return false;
+    ++read_;
+    return inner_->Next(bgr);
+  }
+  std::string name() const override { return inner_->name(); }
+
+ private:
+  std::unique_ptr<FrameSource> inner_;
+  int limit_;
+  int read_ = 0;
+};
+
+TrackSetup SetupFromSequence(const fs::path& dir) {
+  const SequenceInfo info = ReadSequenceInfo(dir);
+  TrackSetup setup;
+  setup.model = info.model;
+  setup.camera = info.camera;
+  setup.fps = info.fps;
+  // The manual initialisation of section V, taken from the ground truth:
+  // frame 0 of groundtruth.csv and nothing else of it.
+  const fs::path gt = dir / "groundtruth.csv";
+  const PoseTable table = ReadPoseCsv(gt.string());
+  if (table.frames.empty() || table.frames[0] != 0) {
+    throw InputError(gt.string(), "frame", "needs a row for frame 0");
+  }
+  setup.initial = table.poses[0];
+  setup.frames = OpenSequenceFrames(dir, info.frame_count, info.camera.width,
+                                    info.camera.height);
+  return setup;
+}
+
+TrackSetup SetupFromVideo(const Flags& f) {
+  if (f.camera.empty()) {
+    throw InputError(f.input, "--camera",
+                     "a video or image folder needs --camera camera.yaml");
+  }
+  if (f.init.empty()) {
+    throw InputError(f.input, "--init",
+                     "a video or image folder needs --init init.yaml");
+  }
+  TrackSetup setup;
+  setup.camera = LoadCameraFileStrict(f.camera);
+  setup.model = f.model.empty() ? Model{} : LoadModelFile(f.model);
+  setup.model.Check(f.model.empty() ? "model" : f.model);
+  const InitSpec init = LoadInitFile(f.init, setup.camera);
+  setup.initial = init.pose;
+  setup.hand_rect = init.hand_rect;
+  std::error_code ec;
+  if (fs::is_directory(f.input, ec)) {
+    setup.frames =
+        OpenImageFolder(f.input, setup.camera.width, setup.camera.height);
+  } else {
+    setup.frames = OpenVideo(f.input, setup.camera.width, setup.camera.height);
+  }
+  return setup;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Per-particle cost on one core, on the second frame of the in-memory input.
+void BenchmarkParticle(const TrackSetup& setup,
+                       const std::vector<cv::Mat>& frames,
+                       const TrackerConfig& config) {
+  if (frames.size() < 2) return;
+  FeatureExtractor extractor(config.features);
+  ImageFeatures features;
+  extractor.Compute(frames[0], &features, nullptr);
+  extractor.Compute(frames[1], &features, nullptr);
+  Likelihood likelihood(setup.model, setup.camera, config.likelihood, 1);
+  likelihood.SetFrame(&features, setup.model.rest_pose);
+  const int n = config.filter.particles;
+  std::vector<Pose> poses(n);
+  Stream rng(StreamKey(config.filter.seed, 99));
+  for (Pose& p : poses) {
+    for (int d = 0; d < kNumDofs; ++d) {
+      p[d] = setup.initial[d] + config.filter.process_noise[d] * rng.Normal();
+    }
+    p = setup.model.Clamp(p);
+  }
+  std::vector<double> per_us, proj_us;
+  double sink = 0.0;
+  for (int rep = 0; rep < 9; ++rep) {
+    auto t0 = std::chrono::steady_clock::now();
+    for (const Pose& p : poses) sink += likelihood.Cost(p, 0);
+    per_us.push_back(std::chrono::duration<double, std::micro>(
+                         std::chrono::steady_clock::now() - t0)
+                         .count() /
+                     n);
+    t0 = std::chrono::steady_clock::now();
+    for (const Pose& p : poses) sink += likelihood.Project(p).visible.size();
+    proj_us.push_back(std::chrono::duration<double, std::micro>(
+                          std::chrono::steady_clock::now() - t0)
+                          .count() /
+                      n);
+  }
+  std::printf(
+      "per particle (1 core, median of 9 x %d): %.2f us total, "
+      "%.2f us FK + projection + hidden lines (checksum %.3g)\n",
+      n, Median(per_us), Median(proj_us), sink);
+}
+
+int Run(const Flags& f) {
+  TrackerConfig config = f.config.empty() ? TrackerConfig::Defaults()
+                                          : LoadTrackerConfig(f.config);
+  if (f.particles_given) {
+    if (f.particles <= 0) {
+      throw InputError("", "--particles",
+                       "must be > 0, got " + std::to_string(f.particles));
+    }
+    config.filter.particles = f.particles;
+  }
+  if (f.threads <= 0) {
+    throw InputError("", "--threads",
+                     "must be > 0, got " + std::to_string(f.threads));
+  }
+  if (f.frames < 0) throw InputError("", "--frames", "must be >= 0");
+  if (f.seed_given) config.filter.seed = f.seed;
+  config.Check(f.config.empty() ? "tracker config" : f.config);
+
+  std::error_code ec;
+  if (!fs::exists(f.input, ec)) {
+    throw InputError(f.input, "", "no such file or folder");
+  }
+  const bool is_sequence =
+      fs::is_regular_file(fs::path(f.input) / "sequence.yaml", ec);
+  TrackSetup setup =
+      is_sequence ? SetupFromSequence(f.input) : SetupFromVideo(f);
+  if (f.frames > 0) {
+    setup.frames =
+        std::make_unique<LimitedFrames>(std::move(setup.frames), f.frames);
+  }
+
+  std::vector<cv::Mat> in_memory;
+  if (f.benchmark) {
+    cv::Mat frame;
+    while (setup.frames->Next(&frame)) in_memory.push_back(frame.clone());
+    setup.frames = InMemoryFrames(in_memory, f.input);
+  }
+
+  CheckOverwrite(f.out, f.force);
+  StagedDir staged(f.out, f.force);
+  TrackRunOptions options;
+  options.config = config;
+  options.threads = f.threads;
+  options.quiet = f.quiet;
+  options.skip_bad_frames = f.skip_bad_frames;
+  if (f.overlay) options.overlay_dir = staged.path();
+  const Model model = setup.model;
+  const double fps = setup.fps;
+  TrackSummary summary = Track(&setup, options);
+
+  WritePoseCsv((staged.path() / "estimate.csv").string(), summary.estimate);
+  WriteFileAtomic(staged.path() / "run.json",
+                  RunJson(summary, options, f.input).dump(2) + "\n");
+  if (f.bvh) {
+    WriteFileAtomic(staged.path() / "motion.bvh",
+                    MotionToBvh(model, summary.estimate, fps));
+  }
+  staged.Commit();
+
+  if (f.benchmark) {
+    const double n = static_cast<double>(summary.frames.size());
+    std::printf(
+        "qmocap-track --benchmark: %zu frames %dx%d in memory, %d "
+        "particles, %d threads\n",
+        summary.frames.size(), setup.camera.width, setup.camera.height,
+        config.filter.particles, f.threads);
+    std::printf("  %.1f frames/s compute, median %.2f ms/frame\n", summary.fps,
+                summary.ms_per_frame_median);
+    std::printf(
+        "  per frame: features %.2f ms, weighting %.2f ms, "
+        "prediction+resampling %.2f ms\n",
+        summary.features_ms / n, summary.weighting_ms / n,
+        summary.resampling_ms / n);
+    BenchmarkParticle(setup, in_memory, config);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Markerless two-arm motion capture from one camera: the particle-filter "
+      "tracker (section IV).\nInput: a sequence folder (sequence.yaml, "
+      "frames/, groundtruth.csv for frame 0), or a video file / image folder "
+      "with --camera and --init."};
+  Flags f;
+  app.add_option("input", f.input,
+                 "sequence folder, video file or image folder")
+      ->required();
+  app.add_option("-o,--out", f.out, "output folder")->required();
+  app.add_option("--config", f.config, "tracker.yaml (docs/tracker.md)");
+  auto* particles = app.add_option("--particles", f.particles,
+                                   "number of particles (default 500)");
+  app.add_option("--threads", f.threads, "worker threads (default 1)");
+  auto* seed = app.add_option("--seed", f.seed, "random seed (default 1)");
+  app.add_option("--camera", f.camera,
+                 "camera.yaml for a video or image folder");
+  app.add_option("--model", f.model,
+                 "model.yaml (default: the standard adult)");
+  app.add_option("--init", f.init,
+                 "init.yaml: first-frame pose and hand rectangle");
+  app.add_option("--frames", f.frames, "track at most this many frames");
+  app.add_flag("--overlay", f.overlay,
+               "write overlay.mp4 (or overlay/) of the contours");
+  app.add_flag("--bvh", f.bvh, "write motion.bvh");
+  app.add_flag("--force", f.force, "replace an existing output folder");
+  app.add_flag("--quiet", f.quiet, "no progress bar");
+  app.add_flag("--skip-bad-frames", f.skip_bad_frames,
+               "predict without measuring on unreadable frames");
+  app.add_flag("--benchmark", f.benchmark,
+               "load the frames into memory first and print timings");
+  app.set_version_flag("--version", std::string(kVersion));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitBadInput;
+  }
+  f.seed_given = seed->count() > 0;
+  f.particles_given = particles->count() > 0;
+  cv::setNumThreads(1);
+  try {
+    return Run(f);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "qmocap-track: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "qmocap-track: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
