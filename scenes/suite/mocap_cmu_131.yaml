@@ -19,7 +19,7 @@ background:
   clutter: {density: 0.6}
 motion:
   type: bvh
-  file: ../../../shared/motion/cmu_131_03.bvh
+  file: ../motion/cmu_131_03.bvh
   mapping:
     right: {shoulder: RightShoulder, elbow: RightElbow, wrist: RightWrist}
     left: {shoulder: LeftShoulder, elbow: LeftElbow, wrist: LeftWrist}

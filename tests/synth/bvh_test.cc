@@ -235,10 +235,8 @@ TEST(Retarget, BadMappingNamesTheKeyAndTheJoints) {
 }
 
 TEST(Retarget, CmuClipsRetargetWithSmallResidual) {
-  const fs::path motion =
-      fs::path(QMOCAP_SOURCE_DIR) / ".." / "shared" / "motion";
-  const fs::path file = motion / "cmu_102_01.bvh";
-  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+  const fs::path file =
+      fs::path(QMOCAP_SOURCE_DIR) / "scenes" / "motion" / "cmu_102_01.bvh";
   BvhMotion m = Mapping(file.string(), kCmuShoulder);
   const BvhClip clip = BvhClip::Load(file.string());
   EXPECT_NEAR(clip.duration_s(), 276 / 120.0, 1e-3);

@@ -164,8 +164,7 @@ TEST(Cli, MissingBvh) {
 }
 
 TEST(Cli, BadMapping) {
-  const fs::path bvh = kSource / ".." / "shared" / "motion" / "cmu_102_01.bvh";
-  if (!fs::exists(bvh)) GTEST_SKIP() << "no " << bvh;
+  const fs::path bvh = kSource / "scenes" / "motion" / "cmu_102_01.bvh";
   const std::string f =
       Write("badmap.yaml", "motion:\n  type: bvh\n  file: " + bvh.string() +
                                "\n  mapping:\n"
