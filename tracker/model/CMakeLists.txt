@@ -21,3 +21,8 @@ qmocap_library(model
 )
 
 add_subdirectory(tools)
+
+# The projection calls std::sqrt in its inner loops and never reads errno:
+# without errno the compiler emits the square-root instruction inline instead
+# of a guarded call into libm (the results are the same, correctly rounded).
+target_compile_options(qmocap_model PRIVATE -fno-math-errno)

@@ -254,13 +254,15 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
       occluders_[p] |= 1u << q;
     }
   }
+  touching_.fill(0);
   for (int p = 0; p < kNumParts; ++p) {
-    touching_[p] = 0;
-    for (int q = 0; q < kNumParts; ++q) {
-      if (q == p || !solids[p].present || !solids[q].present) continue;
+    if (!solids[p].present) continue;
+    for (int q = p + 1; q < kNumParts; ++q) {
+      if (!solids[q].present) continue;
       if ((solids[p].box_min.array() <= solids[q].box_max.array()).all() &&
           (solids[q].box_min.array() <= solids[p].box_max.array()).all()) {
         touching_[p] |= 1u << q;
+        touching_[q] |= 1u << p;
       }
     }
   }
@@ -329,7 +331,9 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
     if (run_.empty()) return;
     std::size_t best = 0;
     double best_len2 = -1.0;
-    for (std::size_t k = 0; k < run_.size(); ++k) {
+    // Most runs are a single sub-piece, which is its own probe.
+    const std::size_t probes = run_.size() > 1 ? run_.size() : 0;
+    for (std::size_t k = 0; k < probes; ++k) {
       const OutlinePiece& s = outline[run_[k].parent];
       const double len = run_[k].t1 - run_[k].t0;
       const double len2 = len * len * (s.b - s.a).squaredNorm();

@@ -96,6 +96,7 @@ void EmitArc(const Ellipse3& e, const Eigen::Vector2d& start_dir, double sweep,
   bool chained = false;
   Eigen::Vector2d prev_px =
       in_front ? Project(k, prev) : Eigen::Vector2d::Zero();
+  bool prev_finite = prev_px.allFinite();
   for (int i = 1; i <= count; ++i) {
     const double next_cs = cs * cos_step - sn * sin_step;
     sn = sn * cos_step + cs * sin_step;
@@ -104,13 +105,15 @@ void EmitArc(const Ellipse3& e, const Eigen::Vector2d& start_dir, double sweep,
         i == count ? end_in_camera : Eigen::Vector3d(e.c + cs * e.u + sn * e.v);
     if (in_front) {
       const Eigen::Vector2d next_px = Project(k, next);
-      if (next_px != prev_px && next_px.allFinite() && prev_px.allFinite()) {
+      const bool next_finite = next_px.allFinite();
+      if (next_px != prev_px && next_finite && prev_finite) {
         pieces->push_back({prev_px, next_px, prev, next, part, chained});
         chained = true;
       } else {
         chained = false;
       }
       prev_px = next_px;
+      prev_finite = next_finite;
     } else {
       AddPiece(prev, next, k, options.near_m, part, pieces);
     }
