@@ -8,3 +8,5 @@ scenes: [one_arm_plain, one_arm_clutter, reach_out_of_plane, two_arms_mild_clutt
          mocap_cmu_131]
 frames: 60
 size: [640, 480]
+# The gate for this configuration (bounds measured on it).
+thresholds: thresholds-quick.yaml
