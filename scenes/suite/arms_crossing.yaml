@@ -1,7 +1,9 @@
-# Self-occlusion: the forearms cross in front of the torso and of each other,
-# so whole limbs disappear behind others for many frames.
+# Self-occlusion: the left forearm folds across the chest and the right one
+# crosses in front of it twice, so whole limbs disappear behind others for
+# many frames. The forearms pass in front of each other; they never
+# interpenetrate (tests/synth/plausibility_test.cc).
 name: arms_crossing
-description: Both forearms fold across the chest, crossing each other.
+description: Both forearms fold across the chest, the right crossing in front of the left.
 seed: 31
 fps: 15
 frames: 180
@@ -22,18 +24,18 @@ motion:
   initial: {r_shoulder_abd: 10, l_shoulder_abd: 10, r_elbow_flex: 15, l_elbow_flex: 15}
   dofs:
     r_shoulder_flex:
-      keyframes: [[0, 5], [2, 45], [4, 60], [6, 40], [8, 65], [10, 30], [12, 5]]
+      keyframes: [[0, 5], [2, 20], [4, 53], [6, 30], [8, 50], [10, 25], [12, 5]]
     r_shoulder_abd:
-      keyframes: [[0, 10], [2, -10], [4, -25], [6, 0], [8, -30], [10, -5], [12, 10]]
+      keyframes: [[0, 10], [2, 5], [4, -6], [6, 0], [8, -6], [10, 5], [12, 10]]
     r_shoulder_rot:
-      keyframes: [[0, 0], [2, 40], [4, 60], [6, 30], [8, 70], [10, 35], [12, 0]]
+      keyframes: [[0, 0], [2, 10], [4, 57], [6, 15], [8, 55], [10, 10], [12, 0]]
     r_elbow_flex:
-      keyframes: [[0, 15], [2, 80], [4, 110], [6, 70], [8, 120], [10, 60], [12, 15]]
+      keyframes: [[0, 15], [2, 30], [4, 66], [6, 35], [8, 64], [10, 30], [12, 15]]
     l_shoulder_flex:
-      keyframes: [[0, 5], [2.5, 50], [4.5, 65], [6.5, 35], [8.5, 60], [10.5, 25], [12, 5]]
+      keyframes: [[0, 5], [2, 11], [4, 11], [6, 12], [8, 11], [10, 11], [12, 5]]
     l_shoulder_abd:
-      keyframes: [[0, 10], [2.5, -15], [4.5, -30], [6.5, -5], [8.5, -25], [10.5, 0], [12, 10]]
+      keyframes: [[0, 10], [2, -3], [4, -3], [6, -3], [8, -3], [10, -3], [12, 10]]
     l_shoulder_rot:
-      keyframes: [[0, 0], [2.5, 50], [4.5, 65], [6.5, 40], [8.5, 60], [10.5, 20], [12, 0]]
+      keyframes: [[0, 0], [2, 67], [4, 67], [6, 64], [8, 67], [10, 67], [12, 0]]
     l_elbow_flex:
-      keyframes: [[0, 15], [2.5, 95], [4.5, 115], [6.5, 80], [8.5, 110], [10.5, 50], [12, 15]]
+      keyframes: [[0, 15], [2, 117], [4, 117], [6, 112], [8, 117], [10, 117], [12, 15]]

@@ -16,3 +16,7 @@ qmocap_test(synth cli
   DEPS qmocap::synth opencv_imgcodecs
   LABELS gl)
 add_dependencies(synth_cli qmocap-synth)
+
+qmocap_test(synth plausibility
+  SOURCES plausibility_test.cc
+  DEPS qmocap::synth qmocap::tracker)
