@@ -14,6 +14,8 @@ filter:                   # section IV, eq. (11)
     l_elbow_flex: 4.0
   estimate_fraction: 0.0  # beyond-paper: share of particles drawn around the last estimate
   estimate_noise_scale: 1.0
+  wide_fraction: 0.0      # beyond-paper: share of particles with wider process noise
+  wide_noise_scale: 3.0   # their noise, times the process noise
   layers: 1               # beyond-paper: annealed layers (1 = plain SIR)
   anneal_rate: 0.5        # beta_l = anneal_rate^(layers-1-l)
   anneal_noise: 0.5       # diffusion before layer l: process_noise * anneal_noise^l
@@ -51,6 +53,7 @@ colour:                   # section IV-B
 
 prior:                    # eq. (14)
   k_s: 1.0
+  dof_weight: {default: 1.0}   # per-DOF factor on k_s; DOF names override
   lambda2: 0.0            # eq. (16); 0 as in the paper's experiments
   extension_k: 20.0       # beyond-paper: k_ext min(0, shoulder_flex)^2 per arm (0 = off)
   target: rest            # rest (model rest_pose) | last (last estimate)

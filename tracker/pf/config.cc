@@ -88,6 +88,9 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
         m.Double("estimate_fraction", c.filter.estimate_fraction);
     c.filter.estimate_noise_scale =
         m.Double("estimate_noise_scale", c.filter.estimate_noise_scale);
+    c.filter.wide_fraction = m.Double("wide_fraction", c.filter.wide_fraction);
+    c.filter.wide_noise_scale =
+        m.Double("wide_noise_scale", c.filter.wide_noise_scale);
     c.filter.layers = m.Int("layers", c.filter.layers);
     c.filter.anneal_rate = m.Double("anneal_rate", c.filter.anneal_rate);
     c.filter.anneal_noise = m.Double("anneal_noise", c.filter.anneal_noise);
@@ -154,6 +157,15 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     YamlMap m = root.Map("prior");
     LikelihoodOptions& l = c.likelihood;
     l.prior.k_s = m.Double("k_s", l.prior.k_s);
+    {
+      YamlMap w = m.Map("dof_weight");
+      if (w.Has("default")) l.prior.dof_weight.fill(w.Double("default", 1.0));
+      for (int d = 0; d < kNumDofs; ++d) {
+        const std::string name(kDofNames[d]);
+        if (w.Has(name)) l.prior.dof_weight[d] = w.Double(name, 1.0);
+      }
+      w.CheckNoUnknownKeys();
+    }
     l.lambda2 = m.Double("lambda2", l.lambda2);
     l.prior.extension_k = m.Double("extension_k", l.prior.extension_k);
     const std::string target = m.String("target", "rest");
@@ -193,6 +205,10 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
   for (int d = 0; d < kNumDofs; ++d) {
     noise[std::string(kDofNames[d])] = c.filter.process_noise[d] / kDeg;
   }
+  json weights = json::object();
+  for (int d = 0; d < kNumDofs; ++d) {
+    weights[std::string(kDofNames[d])] = c.likelihood.prior.dof_weight[d];
+  }
   const FeatureOptions& f = c.features;
   const LikelihoodOptions& l = c.likelihood;
   return json{
@@ -207,6 +223,8 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"process_noise_deg", noise},
         {"estimate_fraction", c.filter.estimate_fraction},
         {"estimate_noise_scale", c.filter.estimate_noise_scale},
+        {"wide_fraction", c.filter.wide_fraction},
+        {"wide_noise_scale", c.filter.wide_noise_scale},
         {"layers", c.filter.layers},
         {"anneal_rate", c.filter.anneal_rate},
         {"anneal_noise", c.filter.anneal_noise},
@@ -240,6 +258,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"width_fraction", l.colour.width_fraction}}},
       {"prior",
        {{"k_s", l.prior.k_s},
+        {"dof_weight", weights},
         {"lambda2", l.lambda2},
         {"extension_k", l.prior.extension_k},
         {"target", l.prior.to_last_estimate ? "last" : "rest"}}},

@@ -97,8 +97,8 @@ CostTerms Likelihood::Evaluate(const Pose& pose, int worker, bool detail) {
     }
     double prior = 0.0;
     if (options_.lambda2 > 0.0) {
-      prior =
-          StabilisationCost(pose, x_def_, arm_dof_mask_[a], options_.prior.k_s);
+      prior = StabilisationCost(pose, x_def_, arm_dof_mask_[a],
+                                options_.prior.k_s, options_.prior.dof_weight);
     }
     const bool flex_free = !model_.fixed[FirstDof(s)];
     const double extension =

@@ -51,6 +51,11 @@ void ParticleFilterOptions::Check(const std::string& source) const {
           source, "filter.estimate_fraction", "must be in [0, 1]");
   Require(std::isfinite(estimate_noise_scale) && estimate_noise_scale >= 0.0,
           source, "filter.estimate_noise_scale", "must be finite and >= 0");
+  Require(std::isfinite(wide_fraction) && wide_fraction >= 0.0 &&
+              wide_fraction <= 1.0,
+          source, "filter.wide_fraction", "must be in [0, 1]");
+  Require(std::isfinite(wide_noise_scale) && wide_noise_scale >= 0.0, source,
+          "filter.wide_noise_scale", "must be finite and >= 0");
   Require(layers >= 1 && layers <= 20, source, "filter.layers",
           "must be in [1, 20], got " + std::to_string(layers));
   Require(std::isfinite(anneal_rate) && anneal_rate > 0.0 && anneal_rate <= 1.0,
@@ -144,9 +149,15 @@ void ParticleFilter::Predict(int frame) {
         }
         x_prev_[i] = estimate_;
       } else {
+        // A share of the particles draws with wider noise: the process
+        // noise is a two-component mixture, heavy-tailed for fast moves.
+        const double scale = options_.wide_fraction > 0.0 &&
+                                     rng.Uniform() < options_.wide_fraction
+                                 ? options_.wide_noise_scale
+                                 : 1.0;
         for (int d = 0; d < kNumDofs; ++d) {
           next[d] = x_[i][d] + a * (x_[i][d] - x_prev_[i][d]) +
-                    options_.process_noise[d] * rng.Normal();
+                    scale * options_.process_noise[d] * rng.Normal();
         }
         x_prev_[i] = x_[i];
       }

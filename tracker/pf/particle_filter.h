@@ -65,6 +65,11 @@ struct ParticleFilterOptions {
   double ar_damping = 0.5;
   // Per-DOF standard deviation of w, radians.
   std::array<double, kNumDofs> process_noise = UniformNoise(0.05);
+  // Beyond-paper: the process noise w is a mixture; this share of the
+  // particles draws it with wide_noise_scale times the deviation, so that a
+  // few hypotheses follow moves faster than the noise allows (0 = off).
+  double wide_fraction = 0.0;
+  double wide_noise_scale = 3.0;
   // Fraction of particles drawn around the previous estimate (beyond-paper).
   double estimate_fraction = 0.0;
   // Noise of those particles, as a multiple of process_noise.

@@ -61,6 +61,12 @@ void StabilisationOptions::Check(const std::string& source) const {
   if (!std::isfinite(extension_k) || extension_k < 0.0) {
     throw InputError(source, "prior.extension_k", "must be finite and >= 0");
   }
+  for (int d = 0; d < kNumDofs; ++d) {
+    if (!std::isfinite(dof_weight[d]) || dof_weight[d] < 0.0) {
+      throw InputError(source, "prior.dof_weight." + std::string(kDofNames[d]),
+                       "must be finite and >= 0");
+    }
+  }
 }
 
 void CollisionOptions::Check(const std::string& source) const {
@@ -79,6 +85,18 @@ double StabilisationCost(const Pose& pose, const Pose& x_def,
     if (fixed[d]) continue;
     const double e = x_def[d] - pose[d];
     sum += e * e;
+  }
+  return k_s * sum;
+}
+
+double StabilisationCost(const Pose& pose, const Pose& x_def,
+                         const std::array<bool, kNumDofs>& fixed, double k_s,
+                         const std::array<double, kNumDofs>& weight) {
+  double sum = 0.0;
+  for (int d = 0; d < kNumDofs; ++d) {
+    if (fixed[d]) continue;
+    const double e = x_def[d] - pose[d];
+    sum += weight[d] * e * e;
   }
   return k_s * sum;
 }

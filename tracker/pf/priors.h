@@ -21,9 +21,17 @@
 
 namespace qmocap::pf {
 
+inline std::array<double, kNumDofs> UniformDofWeight(double w) {
+  std::array<double, kNumDofs> a;
+  a.fill(w);
+  return a;
+}
+
 struct StabilisationOptions {
   double k_s = 1.0;               // eq. (14)
   bool to_last_estimate = false;  // x_def: the last estimate, not rest_pose
+  // Per-DOF factors on k_s (eq. 14 with a diagonal weight); 1 = the paper's.
+  std::array<double, kNumDofs> dof_weight = UniformDofWeight(1.0);
   // Beyond-paper: k_ext min(0, shoulder_flex)^2 per free arm, a weak prior
   // against shoulder extension (the arm swung behind the body plane). From a
   // camera in front, an arm swung forward by t and one swung back by t
@@ -34,6 +42,10 @@ struct StabilisationOptions {
 
 double StabilisationCost(const Pose& pose, const Pose& x_def,
                          const std::array<bool, kNumDofs>& fixed, double k_s);
+// The same with a per-DOF factor on k_s: sum_d k_s w_d (x_def,d - x_d)^2.
+double StabilisationCost(const Pose& pose, const Pose& x_def,
+                         const std::array<bool, kNumDofs>& fixed, double k_s,
+                         const std::array<double, kNumDofs>& weight);
 
 // extension_k min(0, flex)^2 for the shoulder flexion of `side`.
 double ExtensionCost(const Pose& pose, Side side, double extension_k);

@@ -246,6 +246,22 @@ TEST(Stabilisation, QuadraticInTheFreeDofs) {
   EXPECT_NEAR(StabilisationCost(x, def, fixed, 2.0), 2.0 * 0.25, 1e-12);
 }
 
+TEST(Stabilisation, PerDofWeightsScaleEachTerm) {
+  std::array<bool, kNumDofs> fixed{};
+  fixed[7] = true;
+  Pose x = Pose::Zero(), def = Pose::Zero();
+  x[0] = 0.5;
+  x[2] = 1.0;
+  x[7] = 3.0;  // fixed: ignored whatever its weight
+  std::array<double, kNumDofs> w = UniformDofWeight(1.0);
+  EXPECT_NEAR(StabilisationCost(x, def, fixed, 2.0, w),
+              StabilisationCost(x, def, fixed, 2.0), 1e-12);
+  w[0] = 0.0;
+  w[2] = 3.0;
+  w[7] = 10.0;
+  EXPECT_NEAR(StabilisationCost(x, def, fixed, 2.0, w), 2.0 * 3.0, 1e-12);
+}
+
 TEST(Collision, RestPoseIsFree) {
   const Model model;
   EXPECT_FALSE(InCollision(model, ForwardKinematics(model, Pose::Zero()), {}));

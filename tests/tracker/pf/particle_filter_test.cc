@@ -263,6 +263,31 @@ TEST(ParticleFilter, PredictOnlyStepDoesNotMeasure) {
   EXPECT_NO_THROW(f.Step(1, &cost, false));
 }
 
+// The spread of one prediction from a single state: sigma, or
+// wide_noise_scale * sigma for the wide share of the particles.
+double PredictedSpread(double wide_fraction) {
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 4000;
+  o.process_noise = ParticleFilterOptions::UniformNoise(0.01);
+  o.wide_fraction = wide_fraction;
+  o.wide_noise_scale = 3.0;
+  ParticleFilter f(FreeModel(), o, &pool);
+  f.Initialise(Pose::Zero());
+  f.Step(1, nullptr, false);
+  double sum2 = 0.0;
+  for (const Pose& p : f.particles()) sum2 += p.squaredNorm();
+  return std::sqrt(sum2 / (o.particles * kNumDofs));
+}
+
+TEST(ParticleFilter, WideFractionMixesTheProcessNoise) {
+  EXPECT_NEAR(PredictedSpread(0.0), 0.01, 0.0005);
+  EXPECT_NEAR(PredictedSpread(1.0), 0.03, 0.0015);
+  // A mixture: variance (1 - f) sigma^2 + f (3 sigma)^2.
+  EXPECT_NEAR(PredictedSpread(0.25), 0.01 * std::sqrt(0.75 + 0.25 * 9.0),
+              0.001);
+}
+
 TEST(ParticleFilterOptions, CheckNamesTheField) {
   ParticleFilterOptions o;
   o.particles = 0;
@@ -278,6 +303,15 @@ TEST(ParticleFilterOptions, CheckNamesTheField) {
   o = ParticleFilterOptions{};
   o.layers = 0;
   EXPECT_THROW(o.Check(), InputError);
+  o = ParticleFilterOptions{};
+  o.wide_fraction = 1.5;
+  try {
+    o.Check("x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("filter.wide_fraction"),
+              std::string::npos);
+  }
 }
 
 }  // namespace

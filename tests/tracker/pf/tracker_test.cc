@@ -412,6 +412,21 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   EXPECT_EQ(e.filter.particles, 77);
   EXPECT_NEAR(e.filter.process_noise[0], 2 * kDeg, 1e-12);
   EXPECT_NEAR(e.filter.process_noise[3], 5 * kDeg, 1e-12);
+  std::ofstream(dir / "weights.yaml")
+      << "prior: {dof_weight: {default: 0, l_shoulder_rot: 2.5}}\n";
+  const TrackerConfig w = LoadTrackerConfig((dir / "weights.yaml").string());
+  EXPECT_EQ(w.likelihood.prior.dof_weight[0], 0.0);
+  EXPECT_EQ(w.likelihood.prior.dof_weight[6], 2.5);
+  std::ofstream(dir / "bad_weight.yaml")
+      << "prior: {dof_weight: {r_elbow_flex: -1}}\n";
+  try {
+    LoadTrackerConfig((dir / "bad_weight.yaml").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("prior.dof_weight.r_elbow_flex"),
+              std::string::npos)
+        << e.what();
+  }
   fs::remove_all(dir);
 }
 
