@@ -1,5 +1,6 @@
 qmocap_library(tracker
   SOURCES
+    chamfer.cc
     colour_cost.cc
     config.cc
     edge_cost.cc
