@@ -6,6 +6,7 @@
 #include <opencv2/video/tracking.hpp>
 
 #include "tracker/model/error.h"
+#include "tracker/pf/chamfer.h"
 
 namespace qmocap::pf {
 namespace {
@@ -13,21 +14,6 @@ namespace {
 void Require(bool ok, const std::string& source, const std::string& field,
              const std::string& message) {
   if (!ok) throw InputError(source, field, message);
-}
-
-// Gradient orientation in whole degrees [0, 180) from central differences.
-unsigned char OrientationAt(const cv::Mat& grey, int x, int y) {
-  const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, grey.cols - 1);
-  const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, grey.rows - 1);
-  const double gx =
-      grey.at<unsigned char>(y, x1) - grey.at<unsigned char>(y, x0);
-  const double gy =
-      grey.at<unsigned char>(y1, x) - grey.at<unsigned char>(y0, x);
-  double deg = std::atan2(gy, gx) * (180.0 / 3.14159265358979323846);
-  if (deg < 0.0) deg += 180.0;
-  int d = static_cast<int>(deg + 0.5);
-  if (d >= 180) d -= 180;
-  return static_cast<unsigned char>(d);
 }
 
 }  // namespace
@@ -59,102 +45,130 @@ void FeatureOptions::Check(const std::string& source) const {
 
 FeatureExtractor::FeatureExtractor(FeatureOptions options) : options_(options) {
   options_.Check();
-  lut_.create(1, 256, CV_8U);
-  for (int v = 0; v < 256; ++v) {
-    lut_.at<unsigned char>(0, v) =
-        static_cast<unsigned char>(v * options_.colour_bins / 256);
-  }
+  // With orientation the DT of all edges is the labelled 5x5 one, as
+  // cv::distanceTransform with labels uses whatever the mask.
+  mask_all_ =
+      ChamferMaskOf(options_.orientation || options_.dt_mask == 5 ? 5 : 3);
+  mask_of_ = ChamferMaskOf(options_.dt_mask == 5 ? 5 : 3);
 }
 
 void FeatureExtractor::Reset() { prev_grey_.release(); }
 
-void FeatureExtractor::Dt(const cv::Mat& edges, const cv::Mat& grey,
-                          bool orientation, cv::Mat* inv, cv::Mat* labels,
-                          std::vector<unsigned char>* table, cv::Mat* dt,
-                          cv::Mat* orient) {
-  cv::bitwise_not(edges, *inv);
-  const float truncate = options_.dt_truncate_px;
-  if (!orientation) {
-    cv::distanceTransform(
-        *inv, *dt, cv::DIST_L2,
-        options_.dt_mask == 0 ? cv::DIST_MASK_PRECISE : options_.dt_mask,
-        CV_32F);
-    cv::min(*dt, truncate, *dt);
-    return;
-  }
-  // DIST_LABEL_PIXEL numbers the zero pixels of `inv` (the edge pixels) 1, 2,
-  // ... in row-major order; table[label] is that edge pixel's orientation.
-  cv::distanceTransform(*inv, *dt, *labels, cv::DIST_L2,
-                        options_.dt_mask == 0 ? 5 : options_.dt_mask,
-                        cv::DIST_LABEL_PIXEL);
-  cv::min(*dt, truncate, *dt);
-  table->clear();
-  table->push_back(kNoOrientation);
-  for (int y = 0; y < edges.rows; ++y) {
-    const unsigned char* e = edges.ptr<unsigned char>(y);
-    for (int x = 0; x < edges.cols; ++x) {
-      if (e[x]) table->push_back(OrientationAt(grey, x, y));
-    }
-  }
-  orient->create(edges.size(), CV_8U);
-  const int n = static_cast<int>(table->size());
-  for (int y = 0; y < edges.rows; ++y) {
-    const int* l = labels->ptr<int>(y);
-    unsigned char* o = orient->ptr<unsigned char>(y);
-    for (int x = 0; x < edges.cols; ++x) {
-      o[x] = l[x] > 0 && l[x] < n ? (*table)[l[x]] : kNoOrientation;
-    }
-  }
-}
-
-void FeatureExtractor::MotionEdges(const cv::Mat& grey, const cv::Mat& edges,
-                                   cv::Mat* moving) {
-  moving->create(grey.size(), CV_8U);
-  moving->setTo(0);
+void FeatureExtractor::MotionRows(const cv::Mat& grey, const cv::Mat& edges,
+                                  int y0, int y1, cv::Mat* moving,
+                                  int moving_row0) const {
   const int w = grey.cols, h = grey.rows;
-  if (options_.motion == MotionMode::kFarneback) {
-    cv::calcOpticalFlowFarneback(prev_grey_, grey, scratch_flow_, 0.5, 3, 15, 3,
-                                 5, 1.2, 0);
-    const double t2 = options_.normal_flow_px * options_.normal_flow_px;
-    for (int y = 0; y < h; ++y) {
-      const unsigned char* e = edges.ptr<unsigned char>(y);
-      const cv::Point2f* f = scratch_flow_.ptr<cv::Point2f>(y);
-      unsigned char* m = moving->ptr<unsigned char>(y);
-      for (int x = 0; x < w; ++x) {
-        if (e[x] && f[x].x * f[x].x + f[x].y * f[x].y > t2) m[x] = 255;
-      }
-    }
-    return;
-  }
-  // |I_t|, optionally as a max over a small neighbourhood so that an edge
-  // pixel that just moved onto uniform background still counts.
-  cv::absdiff(grey, prev_grey_, scratch_diff_);
-  if (options_.motion_dilate_px > 0) {
-    const int k = 2 * options_.motion_dilate_px + 1;
-    cv::dilate(scratch_diff_, scratch_diff_,
-               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
-  }
+  const int r = options_.motion_dilate_px;
   const double min_diff = options_.motion_min_diff;
   const bool normal_flow = options_.motion == MotionMode::kNormalFlow;
   const double nf = options_.normal_flow_px;
   const double min_grad = options_.min_gradient;
-  for (int y = 1; y + 1 < h; ++y) {
+  for (int y = y0; y < y1; ++y) {
+    unsigned char* m = moving->ptr<unsigned char>(y - moving_row0);
+    std::fill_n(m, w, static_cast<unsigned char>(0));
+    if (y < 1 || y + 1 >= h) continue;
     const unsigned char* e = edges.ptr<unsigned char>(y);
-    const unsigned char* d = scratch_diff_.ptr<unsigned char>(y);
     const unsigned char* g0 = grey.ptr<unsigned char>(y - 1);
     const unsigned char* g1 = grey.ptr<unsigned char>(y);
     const unsigned char* g2 = grey.ptr<unsigned char>(y + 1);
-    unsigned char* m = moving->ptr<unsigned char>(y);
+    const int wy0 = std::max(y - r, 0), wy1 = std::min(y + r, h - 1);
     for (int x = 1; x + 1 < w; ++x) {
-      if (!e[x] || d[x] <= min_diff) continue;
+      if (!e[x]) continue;
+      // |I_t| as its maximum over the (2r + 1)^2 window within the image,
+      // so that an edge pixel that just moved onto uniform background still
+      // counts.
+      const int wx0 = std::max(x - r, 0), wx1 = std::min(x + r, w - 1);
+      int d = 0;
+      for (int yy = wy0; yy <= wy1; ++yy) {
+        const unsigned char* a = grey.ptr<unsigned char>(yy);
+        const unsigned char* b = prev_grey_.ptr<unsigned char>(yy);
+        for (int xx = wx0; xx <= wx1; ++xx) {
+          d = std::max(d, std::abs(static_cast<int>(a[xx]) - b[xx]));
+        }
+      }
+      if (d <= min_diff) continue;
       if (normal_flow) {
         // Central differences: grey levels per pixel.
         const double gx = 0.5 * (g1[x + 1] - g1[x - 1]);
         const double gy = 0.5 * (g2[x] - g0[x]);
         const double grad = std::max(std::sqrt(gx * gx + gy * gy), min_grad);
-        if (d[x] < nf * grad) continue;
+        if (d < nf * grad) continue;
       }
       m[x] = 255;
+    }
+  }
+}
+
+void FeatureExtractor::FarnebackEdges(const cv::Mat& grey, const cv::Mat& edges,
+                                      cv::Mat* moving) {
+  moving->setTo(0);
+  cv::calcOpticalFlowFarneback(prev_grey_, grey, scratch_flow_, 0.5, 3, 15, 3,
+                               5, 1.2, 0);
+  const double t2 = options_.normal_flow_px * options_.normal_flow_px;
+  for (int y = 0; y < grey.rows; ++y) {
+    const unsigned char* e = edges.ptr<unsigned char>(y);
+    const cv::Point2f* f = scratch_flow_.ptr<cv::Point2f>(y);
+    unsigned char* m = moving->ptr<unsigned char>(y);
+    for (int x = 0; x < grey.cols; ++x) {
+      if (e[x] && f[x].x * f[x].x + f[x].y * f[x].y > t2) m[x] = 255;
+    }
+  }
+}
+
+void FeatureExtractor::DtBand(bool motion, ImageFeatures* out, Band* band) {
+  const int w = out->width, h = out->height;
+  const ChamferBand rows{band->y0, band->y1};
+  if (rows.y0 == rows.y1) return;
+  const float truncate = options_.dt_truncate_px;
+  const bool exact = options_.dt_mask == 0;
+  if (motion && !exact) {
+    const cv::Mat* src = &out->moving;
+    int src_row0 = 0;
+    if (options_.motion != MotionMode::kFarneback) {
+      const ChamferBand in = ChamferInputRows(mask_of_, truncate, h, rows);
+      band->moving.create(in.y1 - in.y0, w, CV_8U);
+      MotionRows(out->grey, out->edges, in.y0, in.y1, &band->moving, in.y0);
+      band->moving.rowRange(rows.y0 - in.y0, rows.y1 - in.y0)
+          .copyTo(out->moving.rowRange(rows.y0, rows.y1));
+      src = &band->moving;
+      src_row0 = in.y0;
+    }
+    ChamferDt(*src, src_row0, w, h, mask_of_, truncate, rows, nullptr,
+              &scratch_dt_of_, nullptr, &band->dt_of);
+  }
+  if (options_.orientation) {
+    ChamferDt(out->edges, 0, w, h, mask_all_, truncate, rows, &out->grey,
+              &out->dt_all, &orient_all_, &band->dt_all);
+  } else if (!exact) {
+    ChamferDt(out->edges, 0, w, h, mask_all_, truncate, rows, nullptr,
+              &out->dt_all, nullptr, &band->dt_all);
+  }
+  if (!motion) {
+    out->dt_all.rowRange(rows.y0, rows.y1)
+        .copyTo(out->dt.rowRange(rows.y0, rows.y1));
+    if (options_.orientation) {
+      orient_all_.rowRange(rows.y0, rows.y1)
+          .copyTo(out->orientation.rowRange(rows.y0, rows.y1));
+    }
+    return;
+  }
+  // eq. (13), point-wise: min(d_all, K_of d_of), still truncated; the
+  // orientation follows the edge set that won.
+  const float k_of = static_cast<float>(options_.k_of);
+  for (int y = rows.y0; y < rows.y1; ++y) {
+    const float* a = out->dt_all.ptr<float>(y);
+    const float* m = scratch_dt_of_.ptr<float>(y);
+    float* d = out->dt.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      const float mo = k_of * m[x];
+      d[x] = mo < a[x] ? mo : a[x];
+    }
+    if (options_.orientation) {
+      const unsigned char* oa = orient_all_.ptr<unsigned char>(y);
+      unsigned char* o = out->orientation.ptr<unsigned char>(y);
+      for (int x = 0; x < w; ++x) {
+        o[x] = k_of * m[x] < a[x] ? kAnyOrientation : oa[x];
+      }
     }
   }
 }
@@ -162,79 +176,103 @@ void FeatureExtractor::MotionEdges(const cv::Mat& grey, const cv::Mat& edges,
 void FeatureExtractor::Compute(const cv::Mat& bgr, ImageFeatures* out,
                                ThreadPool* pool) {
   CV_Assert(bgr.type() == CV_8UC3);
-  out->width = bgr.cols;
-  out->height = bgr.rows;
+  const int w = bgr.cols, h = bgr.rows;
+  out->width = w;
+  out->height = h;
   out->colour_bins = options_.colour_bins;
   out->dt_truncate_px = options_.dt_truncate_px;
   const bool motion = options_.motion != MotionMode::kNone &&
                       !prev_grey_.empty() && prev_grey_.size() == bgr.size();
+  const bool parallel = pool != nullptr && pool->size() >= 2;
 
-  // Stage 1: grey + Canny | colour bins.  Stage 2: DT of all edges | motion
-  // edges + their DT. Each stage's two jobs touch disjoint outputs.
+  // Stage 1: grey + Canny | colour bins.
   auto stage1 = [&](int job) {
     if (job == 0) {
-      cv::cvtColor(bgr, out->grey, cv::COLOR_BGR2GRAY);
       if (options_.blur_sigma_px > 0.0) {
-        cv::GaussianBlur(out->grey, out->grey, cv::Size(0, 0),
+        cv::cvtColor(bgr, raw_grey_, cv::COLOR_BGR2GRAY);
+        cv::GaussianBlur(raw_grey_, out->grey, cv::Size(0, 0),
                          options_.blur_sigma_px);
+      } else {
+        cv::cvtColor(bgr, out->grey, cv::COLOR_BGR2GRAY);
       }
-      cv::Canny(out->grey, out->edges, options_.canny_low, options_.canny_high);
+      // Canny from its 3x3 Sobel derivatives (as cv::Canny computes them), in
+      // buffers kept across frames.
+      cv::Sobel(out->grey, dx_, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
+      cv::Sobel(out->grey, dy_, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+      cv::Canny(dx_, dy_, out->edges, options_.canny_low, options_.canny_high);
     } else {
-      cv::LUT(bgr, lut_, out->bins);
+      // Bin v * N_b / 256 of every byte.
+      out->bins.create(bgr.size(), CV_8UC3);
+      const unsigned n = static_cast<unsigned>(options_.colour_bins);
+      for (int y = 0; y < h; ++y) {
+        const unsigned char* __restrict s = bgr.ptr<unsigned char>(y);
+        unsigned char* __restrict b = out->bins.ptr<unsigned char>(y);
+        for (int x = 0; x < 3 * w; ++x) {
+          b[x] = static_cast<unsigned char>((s[x] * n) >> 8);
+        }
+      }
     }
   };
-  auto stage2 = [&](int job) {
-    if (job == 0) {
-      Dt(out->edges, out->grey, options_.orientation, &scratch_inv_, &labels_,
-         &table_, &out->dt_all, &orient_all_);
-    } else if (motion) {
-      MotionEdges(out->grey, out->edges, &out->moving);
-      Dt(out->moving, out->grey, false, &scratch_inv_of_, nullptr, nullptr,
-         &scratch_dt_of_, nullptr);
-    }
-  };
-  if (pool != nullptr && pool->size() >= 2) {
-    pool->RunOnAll([&](int w) {
-      if (w < 2) stage1(w);
-    });
-    pool->RunOnAll([&](int w) {
-      if (w < 2) stage2(w);
+  if (parallel) {
+    pool->RunOnAll([&](int worker) {
+      if (worker < 2) stage1(worker);
     });
   } else {
     stage1(0);
     stage1(1);
-    stage2(0);
-    stage2(1);
   }
-  out->has_motion = motion;
+
+  // Stage 2, in bands of rows, one per worker: moving edges, both DTs and
+  // eq. (13).
+  out->dt_all.create(h, w, CV_32F);
+  out->dt.create(h, w, CV_32F);
+  if (options_.orientation) {
+    orient_all_.create(h, w, CV_8U);
+    out->orientation.create(h, w, CV_8U);
+  } else {
+    out->orientation.release();
+  }
   if (motion) {
-    // eq. (13), point-wise: min(d_all, K_of d_of), still truncated; the
-    // orientation follows the edge set that won.
-    const float k_of = static_cast<float>(options_.k_of);
-    out->dt.create(out->dt_all.size(), CV_32F);
-    if (options_.orientation)
-      out->orientation.create(out->dt_all.size(), CV_8U);
-    for (int y = 0; y < out->dt.rows; ++y) {
-      const float* a = out->dt_all.ptr<float>(y);
-      const float* m = scratch_dt_of_.ptr<float>(y);
-      float* d = out->dt.ptr<float>(y);
-      for (int x = 0; x < out->dt.cols; ++x) {
-        const float mo = k_of * m[x];
-        d[x] = mo < a[x] ? mo : a[x];
-      }
-      if (options_.orientation) {
-        const unsigned char* oa = orient_all_.ptr<unsigned char>(y);
-        unsigned char* o = out->orientation.ptr<unsigned char>(y);
-        for (int x = 0; x < out->dt.cols; ++x) {
-          o[x] = k_of * m[x] < a[x] ? kAnyOrientation : oa[x];
-        }
-      }
+    out->moving.create(h, w, CV_8U);
+    scratch_dt_of_.create(h, w, CV_32F);
+    if (options_.motion == MotionMode::kFarneback) {
+      FarnebackEdges(out->grey, out->edges, &out->moving);
     }
   } else {
     out->moving.release();
-    out->dt_all.copyTo(out->dt);
-    if (options_.orientation) orient_all_.copyTo(out->orientation);
   }
+  if (options_.dt_mask == 0) {
+    // Exact Euclidean DTs (not banded); with orientation d_all is the
+    // labelled 5x5 chamfer one.
+    const float truncate = options_.dt_truncate_px;
+    if (!options_.orientation) {
+      cv::bitwise_not(out->edges, scratch_inv_);
+      cv::distanceTransform(scratch_inv_, out->dt_all, cv::DIST_L2,
+                            cv::DIST_MASK_PRECISE, CV_32F);
+      cv::min(out->dt_all, truncate, out->dt_all);
+    }
+    if (motion) {
+      if (options_.motion != MotionMode::kFarneback) {
+        MotionRows(out->grey, out->edges, 0, h, &out->moving, 0);
+      }
+      cv::bitwise_not(out->moving, scratch_inv_of_);
+      cv::distanceTransform(scratch_inv_of_, scratch_dt_of_, cv::DIST_L2,
+                            cv::DIST_MASK_PRECISE, CV_32F);
+      cv::min(scratch_dt_of_, truncate, scratch_dt_of_);
+    }
+  }
+  const int n_bands = parallel ? pool->size() : 1;
+  bands_.resize(n_bands);
+  for (int b = 0; b < n_bands; ++b) {
+    bands_[b].y0 = h * b / n_bands;
+    bands_[b].y1 = h * (b + 1) / n_bands;
+  }
+  if (parallel) {
+    pool->RunOnAll([&](int worker) { DtBand(motion, out, &bands_[worker]); });
+  } else {
+    DtBand(motion, out, &bands_[0]);
+  }
+  out->has_motion = motion;
   // Keep this frame's grey for the next frame's motion.
   out->grey.copyTo(prev_grey_);
 }

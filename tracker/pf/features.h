@@ -4,7 +4,7 @@
 //   * moving edges: the edge pixels whose normal flow |I_t| / |grad I| exceeds
 //     a threshold (IV-C; frame differencing or dense Farneback flow as
 //     options);
-//   * the truncated distance transforms of both edge sets, already combined
+//   * the truncated (chamfer) distance transforms of both edge sets, combined
 //     point-wise by eq. (13): d_f(p) = min(d_all(p), K_of d_of(p)), so that a
 //     particle samples one image;
 //   * the colour histogram bin of every pixel and channel (IV-B).
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "tracker/pf/chamfer.h"
 #include "tracker/pf/thread_pool.h"
 
 namespace qmocap::pf {
@@ -31,8 +32,9 @@ struct FeatureOptions {
   double canny_low = 40.0;
   double canny_high = 100.0;
   float dt_truncate_px = 20.0f;  // DT values are capped here
-  int dt_mask = 3;               // cv::distanceTransform mask: 3, 5 or 0
-                                 // (0 = exact)
+  // Chamfer mask of the DTs (chamfer.h): 3, 5 or 0 (exact Euclidean). With
+  // `orientation` the DT of all edges always uses the 5x5 mask.
+  int dt_mask = 3;
   MotionMode motion = MotionMode::kNormalFlow;
   // Normal flow: an edge pixel moves when |I_t| > normal_flow_px * |grad I|
   // (grey levels per frame vs grey levels per pixel) and |I_t| >
@@ -61,9 +63,10 @@ struct ImageFeatures {
   cv::Mat dt_all;  // CV_32F, truncated DT of `edges`
   cv::Mat dt;      // CV_32F, eq. (13) combined: what particles sample
   // CV_8U, with `orientation`: gradient orientation in degrees [0, 180) of
-  // the edge pixel that gave `dt` its value (kNoOrientation: none;
-  // kAnyOrientation: a moving edge, whose orientation is not kept - the
-  // motion filter already rejects static clutter and it saves a labelled DT).
+  // the edge pixel that gave `dt` its value (kNoOrientation: none, no edge
+  // pixel nearer than the truncation; kAnyOrientation: a moving edge, whose
+  // orientation is not kept - the motion filter already rejects static
+  // clutter and it saves carrying orientation through a second DT).
   cv::Mat orientation;
   cv::Mat bins;  // CV_8UC3, colour bin per channel (BGR order)
   bool has_motion = false;
@@ -84,19 +87,27 @@ class FeatureExtractor {
   const FeatureOptions& options() const { return options_; }
 
  private:
-  void MotionEdges(const cv::Mat& grey, const cv::Mat& edges, cv::Mat* moving);
-  // Truncated DT of `edges` and, with `orientation`, the orientation of the
-  // nearest edge pixel per pixel (labels, table, orient unused without).
-  void Dt(const cv::Mat& edges, const cv::Mat& grey, bool orientation,
-          cv::Mat* inv, cv::Mat* labels, std::vector<unsigned char>* table,
-          cv::Mat* dt, cv::Mat* orient);
+  // One band of rows per worker: the moving edges, both DTs and eq. (13)
+  // for output rows [y0, y1) (ChamferDt's banding keeps the result
+  // independent of the split).
+  struct Band {
+    int y0 = 0, y1 = 0;
+    cv::Mat moving;  // moving edges of the rows the motion DT reads
+    ChamferBuffers dt_all, dt_of;
+  };
+  void MotionRows(const cv::Mat& grey, const cv::Mat& edges, int y0, int y1,
+                  cv::Mat* moving, int moving_row0) const;
+  void FarnebackEdges(const cv::Mat& grey, const cv::Mat& edges,
+                      cv::Mat* moving);
+  void DtBand(bool motion, ImageFeatures* out, Band* band);
 
   FeatureOptions options_;
+  ChamferMask mask_all_, mask_of_;
   cv::Mat prev_grey_;
-  cv::Mat lut_;
-  cv::Mat scratch_inv_, scratch_inv_of_, scratch_dt_of_, scratch_diff_,
-      scratch_flow_, labels_, orient_all_;
-  std::vector<unsigned char> table_;
+  cv::Mat raw_grey_, dx_, dy_;
+  cv::Mat scratch_flow_, scratch_dt_of_, orient_all_;
+  cv::Mat scratch_inv_, scratch_inv_of_;  // exact (dt_mask 0) DT input
+  std::vector<Band> bands_;
 };
 
 }  // namespace qmocap::pf
