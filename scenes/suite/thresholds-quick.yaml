@@ -6,10 +6,11 @@
 # Every bound comes from measured results of the tracker it guards, never
 # raised to make a failing run pass. Measured 2026-12-15 with seeds 1, 2 and 3
 # (the seed spread shows how far a change that only reshuffles random numbers
-# moves each figure):
+# moves each figure); arms_crossing re-measured the same way after its motion
+# was changed to one whose forearms do not interpenetrate:
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
-#   arms_crossing           6.76/ 6.80/ 6.77       81.1/  80.2/  79.5     0.497        0.417
+#   arms_crossing           7.68/ 7.72/ 7.83       70.5/  74.2/  72.9     0.392        0.100
 #   distractor              2.95/ 2.52/ 2.00       25.2/  24.7/  19.0     0.872        0.000
 #   fast_blur              16.02/15.84/14.72      188.5/ 170.9/ 164.4     0.303        0.833
 #   low_light_noise         2.42/ 1.85/ 1.71       21.1/  16.0/  15.0     0.911        0.000
@@ -30,7 +31,7 @@ skipped_frames: {max: 0}
 
 per_scene:
   arms_crossing:
-    {mae_deg: {max: 8.6}, mpjpe_mm: {max: 102}, pck3d: {min: 0.39}, lost_fraction: {max: 0.52}}
+    {mae_deg: {max: 9.8}, mpjpe_mm: {max: 93}, pck3d: {min: 0.29}, lost_fraction: {max: 0.20}}
   distractor:
     {mae_deg: {max: 3.7}, mpjpe_mm: {max: 32}, pck3d: {min: 0.77}, lost_fraction: {max: 0.10}}
   fast_blur:

@@ -6,10 +6,11 @@
 # Every bound comes from measured results of the tracker it guards, never
 # raised to make a failing run pass. Measured 2026-12-15 with seeds 1, 2 and 3
 # (the seed spread shows how far a change that only reshuffles random numbers
-# moves each figure):
+# moves each figure); arms_crossing re-measured the same way after its motion
+# was changed to one whose forearms do not interpenetrate:
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
-#   arms_crossing           9.36/ 8.85/ 9.01       98.6/  92.4/  93.6     0.532        0.494
+#   arms_crossing           7.09/ 6.80/ 7.27       62.2/  60.8/  62.4     0.456        0.044
 #   distractor              4.12/ 3.33/ 8.73       37.1/  30.4/  88.4     0.708        0.456
 #   fast_blur              19.49/20.04/18.21      222.8/ 224.7/ 209.9     0.292        0.933
 #   low_light_noise         3.39/ 2.95/ 2.83       23.1/  20.8/  18.8     0.906        0.000
@@ -30,7 +31,7 @@ skipped_frames: {max: 0}
 
 per_scene:
   arms_crossing:
-    {mae_deg: {max: 11.7}, mpjpe_mm: {max: 124}, pck3d: {min: 0.43}, lost_fraction: {max: 0.60}}
+    {mae_deg: {max: 9.1}, mpjpe_mm: {max: 78}, pck3d: {min: 0.35}, lost_fraction: {max: 0.15}}
   distractor:
     {mae_deg: {max: 11.0}, mpjpe_mm: {max: 111}, pck3d: {min: 0.60}, lost_fraction: {max: 0.56}}
   fast_blur:

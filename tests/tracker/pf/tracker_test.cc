@@ -422,10 +422,10 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   try {
     LoadTrackerConfig((dir / "bad_weight.yaml").string());
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("prior.dof_weight.r_elbow_flex"),
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("prior.dof_weight.r_elbow_flex"),
               std::string::npos)
-        << e.what();
+        << err.what();
   }
   fs::remove_all(dir);
 }
