@@ -57,182 +57,121 @@ std::int32_t RowCost(const ChamferMask& mask) {
   return c;
 }
 
-// Keeps candidate (t, o) when it is strictly smaller, so that among equal
-// candidates the first one offered wins.
-template <bool kOrient>
-inline void Offer(std::int32_t t, unsigned char o, std::int32_t* best,
-                  unsigned char* best_o) {
-  const bool take = t < *best;
-  *best = take ? t : *best;
-  if constexpr (kOrient) *best_o = take ? o : *best_o;
+// Keeps candidate t when it is strictly smaller.
+inline void Offer(std::int32_t t, std::int32_t* best) {
+  *best = t < *best ? t : *best;
 }
 
-template <bool kOrient, int kSize>
+// The DT without orientation.
+template <int kSize>
 void Run(const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
          std::int32_t cap, float truncate, int c0, int c1, ChamferBand band,
-         const cv::Mat* grey, cv::Mat* dt, cv::Mat* orient,
-         ChamferBuffers* buffers) {
+         cv::Mat* dt, ChamferBuffers* buffers) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
   const std::size_t size = static_cast<std::size_t>(stride) * rows;
   if (buffers->dist.size() < size) buffers->dist.resize(size);
-  if (kOrient && buffers->orient.size() < size) buffers->orient.resize(size);
   std::int32_t* const dist = buffers->dist.data();
-  unsigned char* const ori = kOrient ? buffers->orient.data() : nullptr;
   const std::int32_t hv = mask.hv, dg = mask.diag, kn = mask.knight;
-
-  auto fill_row = [&](int r) {
+  for (int r : {0, 1, rows - 2, rows - 1}) {
     std::fill_n(dist + static_cast<std::size_t>(r) * stride, stride, cap);
-    if constexpr (kOrient) {
-      std::fill_n(ori + static_cast<std::size_t>(r) * stride, stride,
-                  kNoOrientation);
-    }
-  };
-  fill_row(0);
-  fill_row(1);
-  fill_row(rows - 2);
-  fill_row(rows - 1);
+  }
 
   // Forward pass.
   for (int y = c0; y < c1; ++y) {
-    const int r = y - c0 + kBorder;
     std::int32_t* __restrict cur =
-        dist + static_cast<std::size_t>(r) * stride + kBorder;
+        dist + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
     const std::int32_t* __restrict u1 = cur - stride;
     const std::int32_t* __restrict u2 = cur - 2 * stride;
-    unsigned char* __restrict oc =
-        kOrient ? ori + static_cast<std::size_t>(r) * stride + kBorder
-                : nullptr;
-    const unsigned char* __restrict o1 = kOrient ? oc - stride : nullptr;
-    const unsigned char* __restrict o2 = kOrient ? oc - 2 * stride : nullptr;
     const unsigned char* __restrict s = src.ptr<unsigned char>(y - src_row0);
     cur[-1] = cur[-2] = cur[w] = cur[w + 1] = cap;
-    if constexpr (kOrient) {
-      oc[-1] = oc[-2] = oc[w] = oc[w + 1] = kNoOrientation;
-    }
     for (int j = 0; j < w; ++j) {
       std::int32_t t = cap;
-      unsigned char o = kNoOrientation;
       if constexpr (kSize == 5) {
-        Offer<kOrient>(u2[j - 1] + kn, kOrient ? o2[j - 1] : 0, &t, &o);
-        Offer<kOrient>(u2[j + 1] + kn, kOrient ? o2[j + 1] : 0, &t, &o);
-        Offer<kOrient>(u1[j - 2] + kn, kOrient ? o1[j - 2] : 0, &t, &o);
+        Offer(u2[j - 1] + kn, &t);
+        Offer(u2[j + 1] + kn, &t);
+        Offer(u1[j - 2] + kn, &t);
       }
-      Offer<kOrient>(u1[j - 1] + dg, kOrient ? o1[j - 1] : 0, &t, &o);
-      Offer<kOrient>(u1[j] + hv, kOrient ? o1[j] : 0, &t, &o);
-      Offer<kOrient>(u1[j + 1] + dg, kOrient ? o1[j + 1] : 0, &t, &o);
-      if constexpr (kSize == 5) {
-        Offer<kOrient>(u1[j + 2] + kn, kOrient ? o1[j + 2] : 0, &t, &o);
-      }
+      Offer(u1[j - 1] + dg, &t);
+      Offer(u1[j] + hv, &t);
+      Offer(u1[j + 1] + dg, &t);
+      if constexpr (kSize == 5) Offer(u1[j + 2] + kn, &t);
       cur[j] = s[j] ? 0 : t;
-      if constexpr (kOrient) oc[j] = o;
-    }
-    if constexpr (kOrient) {
-      for (int j = 0; j < w; ++j) {
-        if (s[j]) oc[j] = GradientOrientation(*grey, j, y);
-      }
     }
     // Source pixels hold 0, which the left neighbour never beats.
-    for (int j = 0; j < w; ++j) {
-      std::int32_t t = cur[j];
-      unsigned char o = kOrient ? oc[j] : 0;
-      Offer<kOrient>(cur[j - 1] + hv, kOrient ? oc[j - 1] : 0, &t, &o);
-      cur[j] = t;
-      if constexpr (kOrient) oc[j] = o;
-    }
+    for (int j = 0; j < w; ++j) Offer(cur[j - 1] + hv, &cur[j]);
   }
 
   // Backward pass.
   const float scale = 1.0f / 65536.0f;
   for (int y = c1 - 1; y >= c0; --y) {
-    const int r = y - c0 + kBorder;
     std::int32_t* __restrict cur =
-        dist + static_cast<std::size_t>(r) * stride + kBorder;
+        dist + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
     const std::int32_t* __restrict d1 = cur + stride;
     const std::int32_t* __restrict d2 = cur + 2 * stride;
-    unsigned char* __restrict oc =
-        kOrient ? ori + static_cast<std::size_t>(r) * stride + kBorder
-                : nullptr;
-    const unsigned char* __restrict o1 = kOrient ? oc + stride : nullptr;
-    const unsigned char* __restrict o2 = kOrient ? oc + 2 * stride : nullptr;
     for (int j = 0; j < w; ++j) {
       std::int32_t t = cur[j];
-      unsigned char o = kOrient ? oc[j] : 0;
       if constexpr (kSize == 5) {
-        Offer<kOrient>(d2[j + 1] + kn, kOrient ? o2[j + 1] : 0, &t, &o);
-        Offer<kOrient>(d2[j - 1] + kn, kOrient ? o2[j - 1] : 0, &t, &o);
-        Offer<kOrient>(d1[j + 2] + kn, kOrient ? o1[j + 2] : 0, &t, &o);
+        Offer(d2[j + 1] + kn, &t);
+        Offer(d2[j - 1] + kn, &t);
+        Offer(d1[j + 2] + kn, &t);
       }
-      Offer<kOrient>(d1[j + 1] + dg, kOrient ? o1[j + 1] : 0, &t, &o);
-      Offer<kOrient>(d1[j] + hv, kOrient ? o1[j] : 0, &t, &o);
-      Offer<kOrient>(d1[j - 1] + dg, kOrient ? o1[j - 1] : 0, &t, &o);
-      if constexpr (kSize == 5) {
-        Offer<kOrient>(d1[j - 2] + kn, kOrient ? o1[j - 2] : 0, &t, &o);
-      }
+      Offer(d1[j + 1] + dg, &t);
+      Offer(d1[j] + hv, &t);
+      Offer(d1[j - 1] + dg, &t);
+      if constexpr (kSize == 5) Offer(d1[j - 2] + kn, &t);
       cur[j] = t;
-      if constexpr (kOrient) oc[j] = o;
     }
-    for (int j = w - 1; j >= 0; --j) {
-      std::int32_t t = cur[j];
-      unsigned char o = kOrient ? oc[j] : 0;
-      Offer<kOrient>(cur[j + 1] + hv, kOrient ? oc[j + 1] : 0, &t, &o);
-      cur[j] = t;
-      if constexpr (kOrient) oc[j] = o;
-    }
+    for (int j = w - 1; j >= 0; --j) Offer(cur[j + 1] + hv, &cur[j]);
     if (y < band.y0 || y >= band.y1) continue;
     float* __restrict d = dt->ptr<float>(y);
     for (int j = 0; j < w; ++j) {
       d[j] = cur[j] < cap ? static_cast<float>(cur[j]) * scale : truncate;
     }
-    if constexpr (kOrient) {
-      unsigned char* __restrict od = orient->ptr<unsigned char>(y);
-      for (int j = 0; j < w; ++j) {
-        od[j] = cur[j] < cap ? oc[j] : kNoOrientation;
-      }
-    }
   }
 }
 
-// The orientation DT with distance and orientation in one int32 key,
-// distance << 8 | orientation, for caps below kMaxPackedCap: one compare and
-// one select per candidate, on int32 only, which the compiler vectorises.
+// The orientation DT, with distance and orientation in one key,
+// distance << 8 | orientation: one compare and one select per candidate,
+// which the compiler vectorises. Key is int32 for caps below kMaxPackedCap
+// (the usual truncations, under 64 px) and int64 above.
 constexpr std::int32_t kMaxPackedCap = (1 << 22);
-constexpr std::int32_t kLow = 0xFF;
 
 // Keeps candidate key t when its distance is strictly smaller than best's.
-inline std::int32_t OfferKey(std::int32_t t, std::int32_t best) {
-  return t < (best & ~kLow) ? t : best;
+template <typename Key>
+inline Key OfferKey(Key t, Key best) {
+  return t < (best & ~Key{0xFF}) ? t : best;
 }
 
-template <int kSize>
-void RunPacked(const cv::Mat& src, int src_row0, int width,
-               const ChamferMask& mask, std::int32_t cap, float truncate,
-               int c0, int c1, ChamferBand band, const cv::Mat& grey,
-               cv::Mat* dt, cv::Mat* orient, ChamferBuffers* buffers) {
+template <int kSize, typename Key>
+void RunOriented(const cv::Mat& src, int src_row0, int width,
+                 const ChamferMask& mask, std::int32_t cap, float truncate,
+                 int c0, int c1, ChamferBand band, const cv::Mat& grey,
+                 cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
   const std::size_t size = static_cast<std::size_t>(stride) * rows;
-  if (buffers->dist.size() < size) buffers->dist.resize(size);
-  std::int32_t* const key = buffers->dist.data();
-  const std::int32_t hv = mask.hv << 8, dg = mask.diag << 8,
-                     kn = mask.knight << 8;
-  const std::int32_t none = (cap << 8) | kNoOrientation;
+  if (buffer->size() < size) buffer->resize(size);
+  Key* const key = buffer->data();
+  const Key hv = Key{mask.hv} << 8, dg = Key{mask.diag} << 8,
+            kn = Key{mask.knight} << 8;
+  const Key none = (Key{cap} << 8) | kNoOrientation;
   for (int r : {0, 1, rows - 2, rows - 1}) {
     std::fill_n(key + static_cast<std::size_t>(r) * stride, stride, none);
   }
 
   // Forward pass.
   for (int y = c0; y < c1; ++y) {
-    std::int32_t* __restrict cur =
+    Key* __restrict cur =
         key + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
-    const std::int32_t* __restrict u1 = cur - stride;
-    const std::int32_t* __restrict u2 = cur - 2 * stride;
+    const Key* __restrict u1 = cur - stride;
+    const Key* __restrict u2 = cur - 2 * stride;
     const unsigned char* __restrict s = src.ptr<unsigned char>(y - src_row0);
     cur[-1] = cur[-2] = cur[w] = cur[w + 1] = none;
     for (int j = 0; j < w; ++j) {
-      std::int32_t t = none;
+      Key t = none;
       if constexpr (kSize == 5) {
         t = OfferKey(u2[j - 1] + kn, t);
         t = OfferKey(u2[j + 1] + kn, t);
@@ -248,7 +187,7 @@ void RunPacked(const cv::Mat& src, int src_row0, int width,
       if (s[j]) cur[j] = GradientOrientation(grey, j, y);
     }
     // Source pixels hold distance 0, which the left neighbour never beats.
-    std::int32_t left = cur[-1];
+    Key left = cur[-1];
     for (int j = 0; j < w; ++j) {
       left = OfferKey(left + hv, cur[j]);
       cur[j] = left;
@@ -258,12 +197,12 @@ void RunPacked(const cv::Mat& src, int src_row0, int width,
   // Backward pass.
   const float scale = 1.0f / 65536.0f;
   for (int y = c1 - 1; y >= c0; --y) {
-    std::int32_t* __restrict cur =
+    Key* __restrict cur =
         key + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
-    const std::int32_t* __restrict d1 = cur + stride;
-    const std::int32_t* __restrict d2 = cur + 2 * stride;
+    const Key* __restrict d1 = cur + stride;
+    const Key* __restrict d2 = cur + 2 * stride;
     for (int j = 0; j < w; ++j) {
-      std::int32_t t = cur[j];
+      Key t = cur[j];
       if constexpr (kSize == 5) {
         t = OfferKey(d2[j + 1] + kn, t);
         t = OfferKey(d2[j - 1] + kn, t);
@@ -275,7 +214,7 @@ void RunPacked(const cv::Mat& src, int src_row0, int width,
       if constexpr (kSize == 5) t = OfferKey(d1[j - 2] + kn, t);
       cur[j] = t;
     }
-    std::int32_t right = cur[w];
+    Key right = cur[w];
     for (int j = w - 1; j >= 0; --j) {
       right = OfferKey(right + hv, cur[j]);
       cur[j] = right;
@@ -284,13 +223,28 @@ void RunPacked(const cv::Mat& src, int src_row0, int width,
     float* __restrict d = dt->ptr<float>(y);
     unsigned char* __restrict od = orient->ptr<unsigned char>(y);
     for (int j = 0; j < w; ++j) {
-      const std::int32_t dist = cur[j] >> 8;
+      const auto dist = static_cast<std::int32_t>(cur[j] >> 8);
       d[j] = dist < cap ? static_cast<float>(dist) * scale : truncate;
     }
     for (int j = 0; j < w; ++j) {
-      od[j] = static_cast<unsigned char>((cur[j] >> 8) < cap ? (cur[j] & kLow)
+      od[j] = static_cast<unsigned char>((cur[j] >> 8) < cap ? (cur[j] & 0xFF)
                                                              : kNoOrientation);
     }
+  }
+}
+
+// RunOriented for the mask's size.
+template <typename Key>
+void RunOrientedMask(int size, const cv::Mat& src, int src_row0, int width,
+                     const ChamferMask& mask, std::int32_t cap, float truncate,
+                     ChamferBand in, ChamferBand band, const cv::Mat& grey,
+                     cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer) {
+  if (size == 5) {
+    RunOriented<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
+                   band, grey, dt, orient, buffer);
+  } else {
+    RunOriented<3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
+                   band, grey, dt, orient, buffer);
   }
 }
 
@@ -353,26 +307,18 @@ void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
     CV_Assert(orient->type() == CV_8U && orient->rows == height &&
               orient->cols == width);
     if (cap < kMaxPackedCap) {
-      if (mask.size == 5) {
-        RunPacked<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                     band, *grey, dt, orient, buffers);
-      } else {
-        RunPacked<3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                     band, *grey, dt, orient, buffers);
-      }
-    } else if (mask.size == 5) {
-      Run<true, 5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                   band, grey, dt, orient, buffers);
+      RunOrientedMask(mask.size, src, src_row0, width, mask, cap, truncate, in,
+                      band, *grey, dt, orient, &buffers->dist);
     } else {
-      Run<true, 3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                   band, grey, dt, orient, buffers);
+      RunOrientedMask(mask.size, src, src_row0, width, mask, cap, truncate, in,
+                      band, *grey, dt, orient, &buffers->wide);
     }
   } else if (mask.size == 5) {
-    Run<false, 5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band,
-                  nullptr, dt, nullptr, buffers);
+    Run<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band, dt,
+           buffers);
   } else {
-    Run<false, 3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band,
-                  nullptr, dt, nullptr, buffers);
+    Run<3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band, dt,
+           buffers);
   }
 }
 

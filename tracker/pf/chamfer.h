@@ -43,7 +43,7 @@ unsigned char GradientOrientation(const cv::Mat& grey, int x, int y);
 // Scratch for one band; grows to the largest band seen and is then reused.
 struct ChamferBuffers {
   std::vector<std::int32_t> dist;
-  std::vector<unsigned char> orient;
+  std::vector<std::int64_t> wide;  // orientation keys for large truncations
 };
 
 struct ChamferBand {

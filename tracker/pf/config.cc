@@ -29,6 +29,30 @@ const char* MotionName(MotionMode m) {
   return "none";
 }
 
+using DofValues = std::array<double, kNumDofs>;
+
+// A per-DOF map (`default` and DOF names) under `key` of `parent`, over
+// `values`; file values times `unit`.
+void ReadDofMap(YamlMap& parent, const std::string& key, double unit,
+                DofValues* values) {
+  YamlMap m = parent.Map(key);
+  if (m.Has("default")) values->fill(m.Double("default", 0.0) * unit);
+  for (int d = 0; d < kNumDofs; ++d) {
+    const std::string name(kDofNames[d]);
+    if (m.Has(name)) (*values)[d] = m.Double(name, 0.0) * unit;
+  }
+  m.CheckNoUnknownKeys();
+}
+
+// The inverse of ReadDofMap: every DOF by name, in file units.
+nlohmann::json DofMapJson(const DofValues& values, double unit) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int d = 0; d < kNumDofs; ++d) {
+    j[std::string(kDofNames[d])] = values[d] / unit;
+  }
+  return j;
+}
+
 }  // namespace
 
 TrackerConfig TrackerConfig::Defaults() {
@@ -70,20 +94,7 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
       m.Fail("estimate", "must be 'mean' or 'map', got '" + estimate + "'");
     }
     c.filter.ar_damping = m.Double("ar_damping", c.filter.ar_damping);
-    {
-      YamlMap noise = m.Map("process_noise_deg");
-      if (noise.Has("default")) {
-        const double v = noise.Double("default", 0.0);
-        c.filter.process_noise.fill(v * kDeg);
-      }
-      for (int d = 0; d < kNumDofs; ++d) {
-        const std::string name(kDofNames[d]);
-        if (noise.Has(name)) {
-          c.filter.process_noise[d] = noise.Double(name, 0.0) * kDeg;
-        }
-      }
-      noise.CheckNoUnknownKeys();
-    }
+    ReadDofMap(m, "process_noise_deg", kDeg, &c.filter.process_noise);
     c.filter.estimate_fraction =
         m.Double("estimate_fraction", c.filter.estimate_fraction);
     c.filter.estimate_noise_scale =
@@ -157,15 +168,7 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     YamlMap m = root.Map("prior");
     LikelihoodOptions& l = c.likelihood;
     l.prior.k_s = m.Double("k_s", l.prior.k_s);
-    {
-      YamlMap w = m.Map("dof_weight");
-      if (w.Has("default")) l.prior.dof_weight.fill(w.Double("default", 1.0));
-      for (int d = 0; d < kNumDofs; ++d) {
-        const std::string name(kDofNames[d]);
-        if (w.Has(name)) l.prior.dof_weight[d] = w.Double(name, 1.0);
-      }
-      w.CheckNoUnknownKeys();
-    }
+    ReadDofMap(m, "dof_weight", 1.0, &l.prior.dof_weight);
     l.lambda2 = m.Double("lambda2", l.lambda2);
     l.prior.extension_k = m.Double("extension_k", l.prior.extension_k);
     const std::string target = m.String("target", "rest");
@@ -201,14 +204,6 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
 
 nlohmann::json ConfigToJson(const TrackerConfig& c) {
   using nlohmann::json;
-  json noise = json::object();
-  for (int d = 0; d < kNumDofs; ++d) {
-    noise[std::string(kDofNames[d])] = c.filter.process_noise[d] / kDeg;
-  }
-  json weights = json::object();
-  for (int d = 0; d < kNumDofs; ++d) {
-    weights[std::string(kDofNames[d])] = c.likelihood.prior.dof_weight[d];
-  }
   const FeatureOptions& f = c.features;
   const LikelihoodOptions& l = c.likelihood;
   return json{
@@ -220,7 +215,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"ess_threshold", c.filter.ess_threshold},
         {"estimate", c.filter.estimate == EstimateMode::kMean ? "mean" : "map"},
         {"ar_damping", c.filter.ar_damping},
-        {"process_noise_deg", noise},
+        {"process_noise_deg", DofMapJson(c.filter.process_noise, kDeg)},
         {"estimate_fraction", c.filter.estimate_fraction},
         {"estimate_noise_scale", c.filter.estimate_noise_scale},
         {"wide_fraction", c.filter.wide_fraction},
@@ -258,7 +253,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"width_fraction", l.colour.width_fraction}}},
       {"prior",
        {{"k_s", l.prior.k_s},
-        {"dof_weight", weights},
+        {"dof_weight", DofMapJson(l.prior.dof_weight, 1.0)},
         {"lambda2", l.lambda2},
         {"extension_k", l.prior.extension_k},
         {"target", l.prior.to_last_estimate ? "last" : "rest"}}},

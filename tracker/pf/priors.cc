@@ -79,17 +79,6 @@ void CollisionOptions::Check(const std::string& source) const {
 }
 
 double StabilisationCost(const Pose& pose, const Pose& x_def,
-                         const std::array<bool, kNumDofs>& fixed, double k_s) {
-  double sum = 0.0;
-  for (int d = 0; d < kNumDofs; ++d) {
-    if (fixed[d]) continue;
-    const double e = x_def[d] - pose[d];
-    sum += e * e;
-  }
-  return k_s * sum;
-}
-
-double StabilisationCost(const Pose& pose, const Pose& x_def,
                          const std::array<bool, kNumDofs>& fixed, double k_s,
                          const std::array<double, kNumDofs>& weight) {
   double sum = 0.0;

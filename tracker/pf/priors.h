@@ -40,12 +40,11 @@ struct StabilisationOptions {
   void Check(const std::string& source = "tracker config") const;
 };
 
-double StabilisationCost(const Pose& pose, const Pose& x_def,
-                         const std::array<bool, kNumDofs>& fixed, double k_s);
-// The same with a per-DOF factor on k_s: sum_d k_s w_d (x_def,d - x_d)^2.
-double StabilisationCost(const Pose& pose, const Pose& x_def,
-                         const std::array<bool, kNumDofs>& fixed, double k_s,
-                         const std::array<double, kNumDofs>& weight);
+// sum_d k_s w_d (x_def,d - x_d)^2 over the free DOFs (w_d = 1: eq. 14).
+double StabilisationCost(
+    const Pose& pose, const Pose& x_def,
+    const std::array<bool, kNumDofs>& fixed, double k_s,
+    const std::array<double, kNumDofs>& weight = UniformDofWeight(1.0));
 
 // extension_k min(0, flex)^2 for the shoulder flexion of `side`.
 double ExtensionCost(const Pose& pose, Side side, double extension_k);
