@@ -12,6 +12,7 @@
 
 #include "synth/motion.h"
 #include "synth/scene.h"
+#include "tests/synth/suite_scenes.h"
 #include "tracker/model/kinematics.h"
 #include "tracker/pf/priors.h"
 
@@ -19,8 +20,6 @@ namespace qmocap::synth {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kSuite = fs::path(QMOCAP_SOURCE_DIR) / "scenes" / "suite";
 
 const char* KindName(pf::CollisionKind kind) {
   switch (kind) {
@@ -38,12 +37,8 @@ const char* KindName(pf::CollisionKind kind) {
 
 TEST(SuitePlausibility, NoSceneInterpenetrates) {
   int scenes = 0;
-  for (const auto& entry : fs::directory_iterator(kSuite)) {
-    if (entry.path().extension() != ".yaml" || entry.path().stem() == "quick" ||
-        entry.path().stem().string().rfind("thresholds", 0) == 0) {
-      continue;
-    }
-    const Scene scene = LoadScene(entry.path().string());
+  for (const fs::path& path : testing::SuiteScenes()) {
+    const Scene scene = LoadScene(path.string());
     const MotionSource motion(scene, scene.frames);
     const pf::CollisionOptions options;
     int colliding = 0;
@@ -64,7 +59,7 @@ TEST(SuitePlausibility, NoSceneInterpenetrates) {
     const int allowed =
         scene.motion.type == MotionType::kBvh ? scene.frames / 20 : 0;
     EXPECT_LE(colliding, allowed)
-        << entry.path().filename().string() << ": " << colliding << " of "
+        << path.filename().string() << ": " << colliding << " of "
         << scene.frames << " frames collide, the first at frame " << first
         << " (" << KindName(first_kind) << ")";
     ++scenes;

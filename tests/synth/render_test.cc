@@ -22,6 +22,7 @@
 
 #include "synth/effects.h"
 #include "synth/synth.h"
+#include "tests/synth/suite_scenes.h"
 #include "tracker/model/pose_csv.h"
 #include "tracker/model/projection.h"
 #include "tracker/model/sequence.h"
@@ -30,7 +31,7 @@ namespace qmocap::synth {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kSuite = fs::path(QMOCAP_SOURCE_DIR) / "scenes" / "suite";
+const fs::path kSuite = testing::SuiteDir();
 
 GlContext& Osmesa() {
   static GlContext context = CreateContext(Backend::kOsmesa, false);
@@ -38,17 +39,7 @@ GlContext& Osmesa() {
   return context;
 }
 
-std::vector<fs::path> SuiteScenes() {
-  std::vector<fs::path> scenes;
-  for (const auto& e : fs::directory_iterator(kSuite)) {
-    if (e.path().extension() == ".yaml" && e.path().stem() != "quick" &&
-        e.path().stem().string().rfind("thresholds", 0) != 0) {
-      scenes.push_back(e.path());
-    }
-  }
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
+using testing::SuiteScenes;
 
 Scene Small(Scene s, int w, int h, int frames) {
   SceneOverrides o;

@@ -12,6 +12,7 @@
 #include "synth/motion.h"
 #include "synth/props.h"
 #include "synth/textures.h"
+#include "tests/synth/suite_scenes.h"
 #include "tracker/model/error.h"
 #include "tracker/model/yaml_util.h"
 
@@ -20,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSuite = fs::path(QMOCAP_SOURCE_DIR) / "scenes" / "suite";
+const fs::path kSuite = testing::SuiteDir();
 
 // Writes `text` to a fresh file in a per-test folder and returns its path.
 std::string WriteScene(const std::string& name, const std::string& text) {
@@ -47,13 +48,9 @@ std::string LoadError(const std::string& text) {
 
 TEST(SuiteScenes, EveryScenePassesTheStrictParser) {
   int count = 0;
-  for (const auto& entry : fs::directory_iterator(kSuite)) {
-    if (entry.path().extension() != ".yaml" || entry.path().stem() == "quick" ||
-        entry.path().stem().string().rfind("thresholds", 0) == 0) {
-      continue;
-    }
-    SCOPED_TRACE(entry.path().string());
-    const Scene s = LoadScene(entry.path().string());
+  for (const fs::path& path : testing::SuiteScenes()) {
+    SCOPED_TRACE(path.string());
+    const Scene s = LoadScene(path.string());
     EXPECT_EQ(s.camera.width, 640);
     EXPECT_EQ(s.camera.height, 480);
     EXPECT_DOUBLE_EQ(s.fps, 15.0);
