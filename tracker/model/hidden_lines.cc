@@ -108,8 +108,20 @@ bool RayHitsSolid(const PartSolid& solid, const Eigen::Vector3d& x_in_camera,
 int ChordCrossings(const PartSolid& solid, const Eigen::Vector3d& a,
                    const Eigen::Vector3d& b, double* u) {
   if (!solid.present) return 0;
-  const Eigen::Matrix4d& q = solid.Q_in_camera;
+  const bool cone = solid.type == ShapeType::kCone;
   const Eigen::Vector3d d = b - a;
+  const double z0 = solid.z_row.head<3>().dot(a) + solid.z_row[3];
+  const double dz = solid.z_row.head<3>().dot(d);
+  if (cone) {
+    // z(u) = z0 + u dz lies between z0 and z0 + dz (in floating point too:
+    // rounding is monotone), so a chord wholly beyond one cap plane crosses
+    // neither the lateral surface between the caps nor a cap disc.
+    const double z1 = z0 + dz;
+    if ((z0 < 0.0 && z1 < 0.0) || (z0 > solid.length && z1 > solid.length)) {
+      return 0;
+    }
+  }
+  const Eigen::Matrix4d& q = solid.Q_in_camera;
   const Eigen::Vector3d qa_d = q.topLeftCorner<3, 3>() * d;
   const Eigen::Vector3d bq = q.col(3).head<3>();
   // g(u) = c2 u^2 + 2 c1 u + c0 along the chord, negative inside.
@@ -117,9 +129,6 @@ int ChordCrossings(const PartSolid& solid, const Eigen::Vector3d& a,
   const double c1 = a.dot(qa_d) + bq.dot(d);
   const double c0 =
       a.dot(q.topLeftCorner<3, 3>() * a) + 2.0 * bq.dot(a) + q(3, 3);
-  const bool cone = solid.type == ShapeType::kCone;
-  const double z0 = solid.z_row.head<3>().dot(a) + solid.z_row[3];
-  const double dz = solid.z_row.head<3>().dot(d);
   const auto in_slab = [&](double t) {
     const double z = z0 + t * dz;
     return !cone || (z >= 0.0 && z <= solid.length);
