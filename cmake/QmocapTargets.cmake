@@ -50,8 +50,12 @@ function(qmocap_test module name)
     QMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QMOCAP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   qmocap_set_warnings(${target})
   set(labels ${module} ${ARG_LABELS})
+  # Scratch files go under the build tree, so that two checkouts or builds
+  # testing at the same time on one machine never share a folder.
+  file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/test-tmp")
   gtest_discover_tests(${target} TEST_PREFIX "${module}/"
                        PROPERTIES LABELS "${module}"
+                       ENVIRONMENT "TMPDIR=${PROJECT_BINARY_DIR}/test-tmp"
                        DISCOVERY_TIMEOUT 60)
   # gtest_discover_tests (CMake 3.25) flattens a list-valued property, so a
   # second label would become a bogus property name: set the full list from

@@ -18,7 +18,7 @@ fs::path FreshDir(const std::string& name) {
   const ::testing::TestInfo* info =
       ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir =
-      fs::path(::testing::TempDir()) / "qmocap_eval_tests" /
+      fs::temp_directory_path() / "qmocap_eval_tests" /
       (std::string(info->test_suite_name()) + "." + info->name()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
