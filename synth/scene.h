@@ -169,10 +169,6 @@ struct Scene {
 // are relative to the scene file's folder.
 Scene LoadScene(const std::string& path);
 
-// Returns `camera` for an image of width x height: K scaled about the pixel
-// grid (the continuous image [-0.5, W-0.5] maps onto the new one).
-Camera RescaleCamera(const Camera& camera, int width, int height);
-
 // Returns `appearance` with every field marked random drawn from `seed`
 // (sleeve colours and patterns, shirt, skin tone), deterministically. Sleeve
 // colours avoid skin hues so that the hands stay the only skin-coloured limbs.

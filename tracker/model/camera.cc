@@ -90,4 +90,19 @@ std::optional<Eigen::Vector2d> Camera::Project(
   return ProjectInCamera(x_in_camera);
 }
 
+Camera RescaleCamera(const Camera& camera, int width, int height) {
+  Camera c = camera;
+  const double sx = static_cast<double>(width) / camera.width;
+  const double sy = static_cast<double>(height) / camera.height;
+  // Continuous coordinates x + 0.5 scale; pixel centres sit at +0.5 of them.
+  c.K(0, 0) *= sx;
+  c.K(0, 1) *= sx;
+  c.K(0, 2) = (camera.K(0, 2) + 0.5) * sx - 0.5;
+  c.K(1, 1) *= sy;
+  c.K(1, 2) = (camera.K(1, 2) + 0.5) * sy - 0.5;
+  c.width = width;
+  c.height = height;
+  return c;
+}
+
 }  // namespace qmocap

@@ -56,6 +56,11 @@ struct Camera {
   }
 };
 
+// Returns `camera` for an image of width x height: K scaled about the pixel
+// grid (the continuous image [-0.5, W-0.5] maps onto the new one, so pixel
+// x maps to (x + 0.5) width / camera.width - 0.5).
+Camera RescaleCamera(const Camera& camera, int width, int height);
+
 }  // namespace qmocap
 
 #endif  // QMOCAP_TRACKER_MODEL_CAMERA_H_

@@ -135,6 +135,18 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     f.motion_min_diff = m.Double("motion_min_diff", f.motion_min_diff);
     f.min_gradient = m.Double("min_gradient", f.min_gradient);
     f.motion_dilate_px = m.Int("motion_dilate_px", f.motion_dilate_px);
+    if (m.Has("scale")) {
+      if (m.String("scale", "") == "auto") {
+        f.scale = 0.0;
+      } else {
+        f.scale = m.Double("scale", f.scale);
+        if (!(f.scale > 0.0 && f.scale <= 1.0)) {
+          m.Fail("scale", "must be 'auto' or a number in (0, 1], got " +
+                              std::to_string(f.scale));
+        }
+      }
+    }
+    f.reference_px_per_m = m.Double("reference_px_per_m", f.reference_px_per_m);
     m.CheckNoUnknownKeys();
   }
   {
@@ -234,7 +246,10 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"normal_flow_px", f.normal_flow_px},
         {"motion_min_diff", f.motion_min_diff},
         {"min_gradient", f.min_gradient},
-        {"motion_dilate_px", f.motion_dilate_px}}},
+        {"motion_dilate_px", f.motion_dilate_px},
+        {"scale",
+         f.scale == 0.0 ? nlohmann::json("auto") : nlohmann::json(f.scale)},
+        {"reference_px_per_m", f.reference_px_per_m}}},
       {"edges",
        {{"sample_step_px", l.edges.sample_step_px},
         {"k_ch", l.edges.k_ch},

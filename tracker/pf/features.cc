@@ -41,6 +41,81 @@ void FeatureOptions::Check(const std::string& source) const {
           "must be > 0");
   Require(colour_bins >= 2 && colour_bins <= 64, source, "colour.bins",
           "must be in [2, 64]");
+  Require(std::isfinite(scale) && scale >= 0.0 && scale <= 1.0, source,
+          "features.scale", "must be 'auto' or a number in (0, 1]");
+  Require(std::isfinite(reference_px_per_m) && reference_px_per_m > 0.0, source,
+          "features.reference_px_per_m", "must be > 0");
+}
+
+double PixelsPerMetre(const Camera& camera) {
+  const double z = camera.camera_from_world.translation().z();
+  if (!(z > 0.0)) return 0.0;
+  return 0.5 * (camera.K(0, 0) + camera.K(1, 1)) / z;
+}
+
+ProcessingView MakeProcessingView(const FeatureOptions& options,
+                                  const Camera& input) {
+  double s = options.scale;
+  if (s == 0.0) {
+    const double ppm = PixelsPerMetre(input);
+    s = ppm > kAutoScaleSlack * options.reference_px_per_m
+            ? options.reference_px_per_m / ppm
+            : 1.0;
+  }
+  ProcessingView v;
+  v.camera = input;
+  v.scale = s;
+  // At least 32 pixels a side.
+  const int w = std::max(std::min(32, input.width),
+                         static_cast<int>(std::lround(input.width * s)));
+  const int h = std::max(std::min(32, input.height),
+                         static_cast<int>(std::lround(input.height * s)));
+  if (w != input.width || h != input.height) {
+    v.camera = RescaleCamera(input, w, h);
+    v.resized = true;
+  }
+  return v;
+}
+
+Eigen::Vector2d ProcessingView::ToInput(const Eigen::Vector2d& uv,
+                                        const Camera& input) const {
+  if (!resized) return uv;
+  return Eigen::Vector2d((uv.x() + 0.5) * input.width / camera.width - 0.5,
+                         (uv.y() + 0.5) * input.height / camera.height - 0.5);
+}
+
+cv::Rect ProcessingView::ToProcessing(const cv::Rect& r,
+                                      const Camera& input) const {
+  if (!resized) return r;
+  const double sx = static_cast<double>(camera.width) / input.width;
+  const double sy = static_cast<double>(camera.height) / input.height;
+  const int x0 = static_cast<int>(std::floor(r.x * sx));
+  const int y0 = static_cast<int>(std::floor(r.y * sy));
+  const int x1 = static_cast<int>(std::ceil((r.x + r.width) * sx));
+  const int y1 = static_cast<int>(std::ceil((r.y + r.height) * sy));
+  return cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0)) &
+         cv::Rect(0, 0, camera.width, camera.height);
+}
+
+cv::Rect ProcessingView::ToInput(const cv::Rect& r, const Camera& input) const {
+  if (!resized) return r;
+  const double sx = static_cast<double>(input.width) / camera.width;
+  const double sy = static_cast<double>(input.height) / camera.height;
+  const int x0 = static_cast<int>(std::lround(r.x * sx));
+  const int y0 = static_cast<int>(std::lround(r.y * sy));
+  const int x1 = static_cast<int>(std::lround((r.x + r.width) * sx));
+  const int y1 = static_cast<int>(std::lround((r.y + r.height) * sy));
+  return cv::Rect(x0, y0, x1 - x0, y1 - y0);
+}
+
+void ProcessingView::Resize(const cv::Mat& frame, cv::Mat* out) const {
+  if (!resized) {
+    *out = frame;
+    return;
+  }
+  // Area averaging: the anti-aliased downscale.
+  cv::resize(frame, *out, cv::Size(camera.width, camera.height), 0.0, 0.0,
+             cv::INTER_AREA);
 }
 
 FeatureExtractor::FeatureExtractor(FeatureOptions options) : options_(options) {

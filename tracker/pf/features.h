@@ -12,10 +12,12 @@
 #ifndef QMOCAP_TRACKER_PF_FEATURES_H_
 #define QMOCAP_TRACKER_PF_FEATURES_H_
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "tracker/model/camera.h"
 #include "tracker/pf/chamfer.h"
 #include "tracker/pf/thread_pool.h"
 
@@ -50,9 +52,42 @@ struct FeatureOptions {
   // Also give, for every pixel, the gradient orientation of its nearest edge
   // pixel (for the oriented contour matching of edge_cost.h; beyond-paper).
   bool orientation = true;
+  // The resolution the frames are processed at (ProcessingScale below):
+  // `scale` in (0, 1] is a fixed factor; 0 (auto) downscales frames in which
+  // the person would appear at more than kAutoScaleSlack times
+  // `reference_px_per_m` image pixels per metre to that size, so that the
+  // pixel-valued parameters (truncation, sampling step, cost scales) keep
+  // their meaning whatever the camera's resolution and focal length.
+  double scale = 0.0;
+  double reference_px_per_m = 220.0;
 
   void Check(const std::string& source = "tracker config") const;
 };
+
+// Auto scale keeps full resolution up to this much above the reference.
+inline constexpr double kAutoScaleSlack = 1.25;
+
+// Where the frames of a camera are processed: the camera for the processing
+// image (RescaleCamera of the input one), and whether frames are resized.
+struct ProcessingView {
+  Camera camera;
+  double scale = 1.0;  // nominal factor (processing / input)
+  bool resized = false;
+  // Pixel coordinates between the two images (camera.h pixel grid).
+  Eigen::Vector2d ToInput(const Eigen::Vector2d& uv, const Camera& input) const;
+  cv::Rect ToProcessing(const cv::Rect& r, const Camera& input) const;
+  cv::Rect ToInput(const cv::Rect& r, const Camera& input) const;
+  // `frame` (input size) at the processing size; shares data when not
+  // resized.
+  void Resize(const cv::Mat& frame, cv::Mat* out) const;
+};
+
+// The person's scale in the image: focal length over the depth of the body
+// frame's origin (between the shoulders), pixels per metre; 0 when that point
+// is not in front of the camera.
+double PixelsPerMetre(const Camera& camera);
+ProcessingView MakeProcessingView(const FeatureOptions& options,
+                                  const Camera& input);
 
 struct ImageFeatures {
   int width = 0;

@@ -74,7 +74,8 @@ std::string MotionToBvh(const Model& model, const PoseTable& table,
   return o.str();
 }
 
-void DrawContours(const ProjectedModel& projection, cv::Mat* bgr) {
+void DrawContours(const ProjectedModel& projection, cv::Mat* bgr,
+                  const Eigen::Vector2d& scale) {
   static const cv::Scalar kColours[kNumParts] = {
       {200, 200, 200}, {200, 200, 200}, {0, 0, 255},   {0, 128, 255},
       {0, 255, 255},   {255, 0, 0},     {255, 128, 0}, {255, 255, 0}};
@@ -87,11 +88,14 @@ void DrawContours(const ProjectedModel& projection, cv::Mat* bgr) {
     if (!s.a.allFinite() || !s.b.allFinite()) continue;
     if (s.a.cwiseAbs().maxCoeff() > 1e5 || s.b.cwiseAbs().maxCoeff() > 1e5)
       continue;
+    const Eigen::Vector2d half(0.5, 0.5);
+    const Eigen::Vector2d a = (s.a + half).cwiseProduct(scale) - half;
+    const Eigen::Vector2d b = (s.b + half).cwiseProduct(scale) - half;
     cv::line(*bgr,
-             cv::Point(static_cast<int>(std::lround(s.a.x() * kScale)),
-                       static_cast<int>(std::lround(s.a.y() * kScale))),
-             cv::Point(static_cast<int>(std::lround(s.b.x() * kScale)),
-                       static_cast<int>(std::lround(s.b.y() * kScale))),
+             cv::Point(static_cast<int>(std::lround(a.x() * kScale)),
+                       static_cast<int>(std::lround(a.y() * kScale))),
+             cv::Point(static_cast<int>(std::lround(b.x() * kScale)),
+                       static_cast<int>(std::lround(b.y() * kScale))),
              c, 2, cv::LINE_AA, kShift);
   }
 }

@@ -24,7 +24,10 @@ namespace qmocap::pf {
 std::string MotionToBvh(const Model& model, const PoseTable& table, double fps);
 
 // Draws the visible contour segments on `bgr` (in place), coloured by part.
-void DrawContours(const ProjectedModel& projection, cv::Mat* bgr);
+// `scale` maps the projection's image onto `bgr` (the camera.h pixel grid:
+// x -> (x + 0.5) scale - 0.5), for a projection at the processing size.
+void DrawContours(const ProjectedModel& projection, cv::Mat* bgr,
+                  const Eigen::Vector2d& scale = Eigen::Vector2d::Ones());
 
 // Overlay sink: overlay.mp4 through cv::VideoWriter when an encoder opens,
 // otherwise overlay/000000.png ...

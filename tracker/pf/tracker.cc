@@ -79,8 +79,18 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   options.Check();
   const TrackerConfig& config = options.config;
   const Model& model = setup->model;
-  const Camera& camera = setup->camera;
+  const Camera& input_camera = setup->camera;
+  // Frames are measured at the processing size; everything the user sees
+  // (hand rectangles, the overlay) is in input pixels.
+  const ProcessingView view = MakeProcessingView(config.features, input_camera);
+  const Camera& camera = view.camera;
+  const Eigen::Vector2d to_input(
+      static_cast<double>(input_camera.width) / camera.width,
+      static_cast<double>(input_camera.height) / camera.height);
   TrackSummary summary;
+  summary.processing_width = camera.width;
+  summary.processing_height = camera.height;
+  summary.processing_scale = view.scale;
 
   ThreadPool pool(options.threads);
   FeatureExtractor extractor(config.features);
@@ -91,7 +101,8 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   std::unique_ptr<OverlayWriter> overlay;
   if (!options.overlay_dir.empty()) {
     overlay = std::make_unique<OverlayWriter>(options.overlay_dir, setup->fps,
-                                              camera.width, camera.height);
+                                              input_camera.width,
+                                              input_camera.height);
     summary.overlay_target = overlay->target();
   }
 
@@ -99,7 +110,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   Progress progress("track", std::max(total, 0), options.quiet);
   Prefetcher reader(setup->frames.get());
   ImageFeatures features;
-  cv::Mat frame, canvas;
+  cv::Mat frame, processed, canvas;
 
   // Frame 0: the initialisation.
   {
@@ -116,11 +127,19 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       throw InputError(setup->frames->name(), "", "has no frames");
     }
     const Clock::time_point t0 = Clock::now();
-    extractor.Compute(frame, &features, &pool);
+    view.Resize(frame, &processed);
+    extractor.Compute(processed, &features, &pool);
     FrameStat stat;
     stat.features_ms = MsSince(t0);
     const Kinematics kin = ForwardKinematics(model, filter.estimate());
-    std::array<std::optional<cv::Rect>, 2> rects = setup->hand_rect;
+    // Given rectangles are in input pixels; the projected ones are found at
+    // the processing size.
+    std::array<std::optional<cv::Rect>, 2> rects;
+    for (int i = 0; i < 2; ++i) {
+      if (setup->hand_rect[i]) {
+        rects[i] = view.ToProcessing(*setup->hand_rect[i], input_camera);
+      }
+    }
     if (!rects[0] && !rects[1]) {
       for (Side s : kSides) {
         const cv::Rect r = HandRectFromPose(model, kin, camera, s);
@@ -133,7 +152,9 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       if (rects[i]) {
         refs[i] =
             HistogramOfRect(features.bins, features.colour_bins, *rects[i]);
-        summary.reference_rect[i] = *rects[i];
+        summary.reference_rect[i] = setup->hand_rect[i]
+                                        ? *setup->hand_rect[i]
+                                        : view.ToInput(*rects[i], input_camera);
       }
     }
     for (Side s : kSides) {
@@ -149,7 +170,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     summary.estimate.poses.push_back(filter.estimate());
     if (overlay) {
       frame.copyTo(canvas);
-      DrawContours(likelihood.Project(filter.estimate()), &canvas);
+      DrawContours(likelihood.Project(filter.estimate()), &canvas, to_input);
       overlay->Write(canvas);
     }
     progress.Update(1);
@@ -172,7 +193,8 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       stat.skipped = true;
       summary.skipped_frames.push_back(k);
     } else {
-      extractor.Compute(frame, &features, &pool);
+      view.Resize(frame, &processed);
+      extractor.Compute(processed, &features, &pool);
       stat.features_ms = MsSince(t0);
       const Pose x_def = config.likelihood.prior.to_last_estimate
                              ? filter.estimate()
@@ -190,11 +212,12 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     summary.estimate.poses.push_back(filter.estimate());
     if (overlay) {
       if (bad) {
-        canvas = cv::Mat::zeros(camera.height, camera.width, CV_8UC3);
+        canvas =
+            cv::Mat::zeros(input_camera.height, input_camera.width, CV_8UC3);
       } else {
         frame.copyTo(canvas);
       }
-      DrawContours(likelihood.Project(filter.estimate()), &canvas);
+      DrawContours(likelihood.Project(filter.estimate()), &canvas, to_input);
       overlay->Write(canvas);
     }
     char extra[64];
@@ -261,6 +284,10 @@ nlohmann::json RunJson(const TrackSummary& summary,
       {"per_frame", per_frame},
       {"skipped_frames", summary.skipped_frames},
       {"hand_rect", rects},
+      {"processing",
+       {{"width", summary.processing_width},
+        {"height", summary.processing_height},
+        {"scale", summary.processing_scale}}},
       {"overlay", summary.overlay_target},
       {"timing",
        {{"features_ms", summary.features_ms * per},

@@ -64,7 +64,11 @@ struct TrackSummary {
   double resampling_ms = 0.0;
   double fps = 0.0;  // frames / total compute time
   double ms_per_frame_median = 0.0;
-  std::array<cv::Rect, 2> reference_rect;
+  std::array<cv::Rect, 2> reference_rect;  // input pixels
+  // The size frames were measured at (features.scale) and its factor.
+  int processing_width = 0;
+  int processing_height = 0;
+  double processing_scale = 1.0;
   std::string overlay_target;
 };
 

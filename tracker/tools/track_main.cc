@@ -135,11 +135,15 @@ void BenchmarkParticle(const TrackSetup& setup,
                        const std::vector<cv::Mat>& frames,
                        const TrackerConfig& config) {
   if (frames.size() < 2) return;
+  const ProcessingView view = MakeProcessingView(config.features, setup.camera);
   FeatureExtractor extractor(config.features);
   ImageFeatures features;
-  extractor.Compute(frames[0], &features, nullptr);
-  extractor.Compute(frames[1], &features, nullptr);
-  Likelihood likelihood(setup.model, setup.camera, config.likelihood, 1);
+  cv::Mat processed;
+  view.Resize(frames[0], &processed);
+  extractor.Compute(processed, &features, nullptr);
+  view.Resize(frames[1], &processed);
+  extractor.Compute(processed, &features, nullptr);
+  Likelihood likelihood(setup.model, view.camera, config.likelihood, 1);
   likelihood.SetFrame(&features, setup.model.rest_pose);
   const int n = config.filter.particles;
   std::vector<Pose> poses(n);
@@ -234,9 +238,10 @@ int Run(const Flags& f) {
   if (f.benchmark) {
     const double n = static_cast<double>(summary.frames.size());
     std::printf(
-        "qmocap-track --benchmark: %zu frames %dx%d in memory, %d "
-        "particles, %d threads\n",
+        "qmocap-track --benchmark: %zu frames %dx%d in memory (processed at "
+        "%dx%d), %d particles, %d threads\n",
         summary.frames.size(), setup.camera.width, setup.camera.height,
+        summary.processing_width, summary.processing_height,
         config.filter.particles, f.threads);
     std::printf("  %.1f frames/s compute, median %.2f ms/frame\n", summary.fps,
                 summary.ms_per_frame_median);

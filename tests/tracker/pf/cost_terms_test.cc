@@ -112,6 +112,69 @@ TEST(FeatureOptions, CheckNamesTheField) {
   }
 }
 
+TEST(ProcessingView, AutoKeepsTheDefaultCameraAndDownscalesSharperOnes) {
+  FeatureOptions o;
+  const Camera vga = Camera::Default(640, 480);
+  const ProcessingView same = MakeProcessingView(o, vga);
+  EXPECT_FALSE(same.resized);
+  EXPECT_EQ(same.scale, 1.0);
+  EXPECT_EQ(same.camera.K, vga.K);
+  // Twice the resolution (and focal length): the person is twice as large in
+  // pixels, so auto processes at about the VGA size.
+  const Camera big = Camera::Default(1280, 960);
+  EXPECT_NEAR(PixelsPerMetre(big), 2.0 * PixelsPerMetre(vga), 1e-9);
+  const ProcessingView half = MakeProcessingView(o, big);
+  ASSERT_TRUE(half.resized);
+  EXPECT_NEAR(half.scale, o.reference_px_per_m / PixelsPerMetre(big), 1e-12);
+  EXPECT_NEAR(PixelsPerMetre(half.camera), o.reference_px_per_m, 2.0);
+  EXPECT_NEAR(half.camera.width, 644, 1);
+  // Just above the reference: no resampling for a small gain.
+  Camera near = vga;
+  near.K(0, 0) *= 1.2;
+  near.K(1, 1) *= 1.2;
+  EXPECT_FALSE(MakeProcessingView(o, near).resized);
+  // A fixed factor.
+  o.scale = 0.5;
+  const ProcessingView fixed = MakeProcessingView(o, vga);
+  ASSERT_TRUE(fixed.resized);
+  EXPECT_EQ(fixed.camera.width, 320);
+  EXPECT_EQ(fixed.camera.height, 240);
+  o.scale = 1.5;
+  EXPECT_THROW(o.Check(), InputError);
+}
+
+TEST(ProcessingView, PixelsMapBetweenTheTwoImages) {
+  FeatureOptions o;
+  const Camera big = Camera::Default(1280, 960);
+  const ProcessingView v = MakeProcessingView(o, big);
+  ASSERT_TRUE(v.resized);
+  for (const Eigen::Vector3d& x :
+       {Eigen::Vector3d(0.1, -0.2, 0.05), Eigen::Vector3d(-0.4, 0.3, 0.2)}) {
+    const std::optional<Eigen::Vector2d> in = big.Project(x);
+    const std::optional<Eigen::Vector2d> proc = v.camera.Project(x);
+    ASSERT_TRUE(in && proc);
+    EXPECT_LT((v.ToInput(*proc, big) - *in).norm(), 1e-9);
+  }
+  // A rectangle keeps covering the same region (rounded outwards).
+  const cv::Rect r(401, 300, 37, 21);
+  const cv::Rect p = v.ToProcessing(r, big);
+  const cv::Rect back = v.ToInput(p, big);
+  EXPECT_EQ(back & r, r);
+  EXPECT_LE(back.width, r.width + 4);
+  // The frame itself: area-averaged to the processing size.
+  cv::Mat frame(big.height, big.width, CV_8UC3, cv::Scalar(10, 20, 30));
+  cv::Mat out;
+  v.Resize(frame, &out);
+  EXPECT_EQ(out.cols, v.camera.width);
+  EXPECT_EQ(out.rows, v.camera.height);
+  EXPECT_EQ(out.at<cv::Vec3b>(7, 9), cv::Vec3b(10, 20, 30));
+  // Not resized: the same pixels, not a copy.
+  const ProcessingView same = MakeProcessingView(o, Camera::Default());
+  cv::Mat vga(480, 640, CV_8UC3), shared;
+  same.Resize(vga, &shared);
+  EXPECT_EQ(shared.data, vga.data);
+}
+
 // A projection with one arm part outlined by the given segments.
 ProjectedModel OnePart(
     const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& segs,

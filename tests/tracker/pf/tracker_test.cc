@@ -148,6 +148,56 @@ TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
   fs::remove_all(dir);
 }
 
+// Frames at twice the VGA resolution and focal length are measured at about
+// VGA size (features.scale auto), and the result is still a good track.
+TEST(Track, SharpFramesAreProcessedAtTheReferenceScale) {
+  const fs::path dir = TempDir("track_hd");
+  testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(1280, 960),
+                             8, false);
+  const SequenceInfo info = ReadSequenceInfo(dir / "seq");
+  const PoseTable gt = ReadPoseCsv((dir / "seq" / "groundtruth.csv").string());
+  cv::Rect auto_rect;
+  for (const double scale : {0.0, 1.0}) {
+    TrackSetup setup;
+    setup.model = info.model;
+    setup.camera = info.camera;
+    setup.initial = gt.poses[0];
+    setup.frames = OpenSequenceFrames(dir / "seq", info.frame_count,
+                                      info.camera.width, info.camera.height);
+    TrackRunOptions o;
+    o.config.filter.particles = 150;
+    o.config.features.scale = scale;
+    o.threads = 2;
+    o.quiet = true;
+    const TrackSummary s = Track(&setup, o);
+    ASSERT_EQ(s.estimate.poses.size(), 8u);
+    if (scale == 0.0) {
+      EXPECT_NEAR(s.processing_width, 644, 1);
+      EXPECT_NEAR(s.processing_height, 483, 1);
+    } else {
+      EXPECT_EQ(s.processing_width, 1280);
+    }
+    // The reference rectangles are reported in input pixels: the same at
+    // both resolutions, up to the rounding of the smaller image.
+    const cv::Rect r = s.reference_rect[0];
+    if (scale == 0.0) {
+      auto_rect = r;
+    } else {
+      EXPECT_LE(std::abs(r.x - auto_rect.x), 2);
+      EXPECT_LE(std::abs(r.y - auto_rect.y), 2);
+      EXPECT_LE(std::abs(r.width - auto_rect.width), 3);
+    }
+    const nlohmann::json j = RunJson(s, o, "seq");
+    EXPECT_EQ(j["processing"]["width"], s.processing_width);
+    double err = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      err += (s.estimate.poses[k] - gt.poses[k]).cwiseAbs().mean();
+    }
+    EXPECT_LT(err / 8 / kDeg, 8.0) << "scale " << scale;
+  }
+  fs::remove_all(dir);
+}
+
 class TrackCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -417,6 +467,23 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   const TrackerConfig w = LoadTrackerConfig((dir / "weights.yaml").string());
   EXPECT_EQ(w.likelihood.prior.dof_weight[0], 0.0);
   EXPECT_EQ(w.likelihood.prior.dof_weight[6], 2.5);
+  std::ofstream(dir / "scale.yaml") << "features: {scale: 0.5}\n";
+  EXPECT_EQ(LoadTrackerConfig((dir / "scale.yaml").string()).features.scale,
+            0.5);
+  std::ofstream(dir / "auto.yaml") << "features: {scale: auto}\n";
+  EXPECT_EQ(LoadTrackerConfig((dir / "auto.yaml").string()).features.scale,
+            0.0);
+  for (const char* bad : {"2", "0", "big"}) {
+    std::ofstream(dir / "bad_scale.yaml")
+        << "features: {scale: " << bad << "}\n";
+    try {
+      LoadTrackerConfig((dir / "bad_scale.yaml").string());
+      FAIL() << bad;
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find("scale"), std::string::npos)
+          << err.what();
+    }
+  }
   std::ofstream(dir / "bad_weight.yaml")
       << "prior: {dof_weight: {r_elbow_flex: -1}}\n";
   try {
