@@ -9,6 +9,7 @@ find_path(QMOCAP_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
 qmocap_library(synth
   SOURCES
     bvh.cc
+    bvh_mapping.cc
     effects.cc
     gl_api.cc
     gl_context.cc

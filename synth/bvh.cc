@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
+#include "synth/bvh_mapping.h"
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
 
@@ -41,12 +44,58 @@ double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
 }
 
+// assimp reads a joint's name as one token, but 3ds Max and others write
+// names with spaces ("JOINT Bip01 L UpperArm"). Such names are read with
+// their blanks replaced by kBlank, which Load turns back into spaces.
+constexpr char kBlank = '\x1f';
+
+// The file's text with the blanks inside ROOT/JOINT names replaced, or
+// nullopt when no name has one (or the file cannot be read: assimp says
+// why).
+std::optional<std::string> JoinSpacedNames(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::istringstream lines(text.str());
+  std::string out, line;
+  bool changed = false;
+  while (std::getline(lines, line)) {
+    const std::size_t key = line.find_first_not_of(" \t");
+    for (const std::string_view word : {"ROOT", "JOINT"}) {
+      if (key == std::string::npos || line.compare(key, word.size(), word) != 0)
+        continue;
+      std::size_t begin = key + word.size();
+      if (begin >= line.size() || (line[begin] != ' ' && line[begin] != '\t'))
+        continue;
+      begin = line.find_first_not_of(" \t", begin);
+      std::size_t end = line.find_last_not_of(" \t\r");
+      if (begin == std::string::npos || end < begin) continue;
+      if (line[end] == '{') end = line.find_last_not_of(" \t", end - 1);
+      if (end == std::string::npos || end < begin) continue;
+      for (std::size_t i = begin; i < end; ++i) {
+        if (line[i] == ' ' || line[i] == '\t') {
+          line[i] = kBlank;
+          changed = true;
+        }
+      }
+    }
+    out += line;
+    out += '\n';
+  }
+  if (!changed) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 BvhClip BvhClip::Load(const std::string& path) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
-  const aiScene* scene = importer.ReadFile(path, 0);
+  const std::optional<std::string> joined = JoinSpacedNames(path);
+  const aiScene* scene = joined ? importer.ReadFileFromMemory(
+                                      joined->data(), joined->size(), 0, "bvh")
+                                : importer.ReadFile(path, 0);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(
         path, "",
@@ -58,12 +107,15 @@ BvhClip BvhClip::Load(const std::string& path) {
   const aiAnimation* anim = scene->mAnimations[0];
   const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 1.0;
   BvhClip clip;
+  clip.file_ = path;
   clip.duration_s_ = anim->mDuration / tps;
   clip.frame_time_s_ = 1.0 / tps;
   std::function<void(const aiNode*, int)> visit = [&](const aiNode* node,
                                                       int parent) {
     const int index = static_cast<int>(clip.names_.size());
-    clip.names_.emplace_back(node->mName.C_Str());
+    std::string name = node->mName.C_Str();
+    std::replace(name.begin(), name.end(), kBlank, ' ');
+    clip.names_.push_back(std::move(name));
     clip.parents_.push_back(parent);
     clip.rest_.push_back(ToEigen(node->mTransformation));
     clip.track_of_.push_back(-1);
@@ -99,6 +151,19 @@ std::optional<int> BvhClip::FindJoint(std::string_view name) const {
     if (names_[i] == name) return static_cast<int>(i);
   }
   return std::nullopt;
+}
+
+bool BvhClip::IsEndSite(int joint) const {
+  return names_[joint].rfind("EndSite_", 0) == 0;
+}
+
+void BvhClip::RestPositions(std::vector<Eigen::Vector3d>* out) const {
+  std::vector<Eigen::Affine3d> global(names_.size());
+  out->resize(names_.size());
+  for (std::size_t j = 0; j < names_.size(); ++j) {
+    global[j] = parents_[j] < 0 ? rest_[j] : global[parents_[j]] * rest_[j];
+    (*out)[j] = global[j].translation();
+  }
 }
 
 void BvhClip::Positions(double time_s,
@@ -210,9 +275,16 @@ RetargetedClip RetargetClip(const BvhClip& clip, const BvhMotion& motion,
     }
     return *j;
   };
+  std::array<ArmMapping, 2> arms = motion.arms;
+  if (motion.auto_mapping) {
+    arms = DetectArmMapping(
+        clip, scene_file + (motion.mapping_line > 0
+                                ? ":" + std::to_string(motion.mapping_line)
+                                : ""));
+  }
   std::array<std::array<int, 3>, 2> joints;
   for (Side side : kSides) {
-    const ArmMapping& m = motion.arms[static_cast<int>(side)];
+    const ArmMapping& m = arms[static_cast<int>(side)];
     const std::string arm = side == Side::kRight ? "right." : "left.";
     joints[static_cast<int>(side)] = {
         find(m.shoulder, arm + "shoulder", m.line),
@@ -224,6 +296,9 @@ RetargetedClip RetargetClip(const BvhClip& clip, const BvhMotion& motion,
 
   RetargetedClip out;
   out.report.clip_duration_s = clip.duration_s();
+  out.report.auto_mapping = motion.auto_mapping;
+  out.report.arms = arms;
+  out.report.root = clip.joint_names()[root];
   const double end = motion.end_s >= 0.0
                          ? std::min(motion.end_s, clip.duration_s())
                          : clip.duration_s();

@@ -38,13 +38,22 @@ namespace qmocap::synth {
 class BvhClip {
  public:
   // Throws InputError naming the file when assimp cannot read it or it has no
-  // animation.
+  // animation. Joint names may contain spaces ("Bip01 L UpperArm", as 3ds Max
+  // exports them).
   static BvhClip Load(const std::string& path);
 
+  const std::string& file() const { return file_; }
   double duration_s() const { return duration_s_; }
   double frame_time_s() const { return frame_time_s_; }
+  // assimp names an End Site "EndSite_<parent>"; IsEndSite tells them apart.
   const std::vector<std::string>& joint_names() const { return names_; }
+  const std::vector<int>& parents() const { return parents_; }  // root: -1
+  bool IsEndSite(int joint) const;
   std::optional<int> FindJoint(std::string_view name) const;
+
+  // Global positions of every joint in the rest pose (the hierarchy's
+  // offsets, no animation).
+  void RestPositions(std::vector<Eigen::Vector3d>* out) const;
 
   // Global positions of every joint at `time_s` (clamped to the clip),
   // rotations interpolated by slerp between the neighbouring frames.
@@ -57,6 +66,7 @@ class BvhClip {
     std::vector<double> rot_times;
     std::vector<Eigen::Quaterniond> rotations;
   };
+  std::string file_;
   std::vector<std::string> names_;
   std::vector<int> parents_;
   std::vector<Eigen::Affine3d> rest_;  // parent_from_joint without animation

@@ -8,7 +8,9 @@
 #ifndef QMOCAP_SYNTH_MOTION_H_
 #define QMOCAP_SYNTH_MOTION_H_
 
+#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "synth/scene.h"
@@ -31,6 +33,10 @@ struct RetargetReport {
   int clamped_frames = 0;  // frames where a joint limit was active
   double clip_duration_s = 0.0;
   int held_frames = 0;  // frames past the clip's end (last pose held)
+  // The joints that drove the model, and whether they were detected.
+  bool auto_mapping = false;
+  std::array<ArmMapping, 2> arms;  // indexed by Side
+  std::string root;
 };
 
 class MotionSource {

@@ -347,12 +347,24 @@ Motion ParseMotion(YamlMap m, const fs::path& base) {
   } else {
     BvhMotion& b = motion.bvh;
     b.file = ExistingPath(m, "file", base);
-    YamlMap mapping = m.Map("mapping");
-    b.arms[0] = ParseArmMapping(mapping.Map("right"));
-    b.arms[1] = ParseArmMapping(mapping.Map("left"));
-    b.root = mapping.String("root", "");
-    b.root_line = LineOf(mapping.node());
-    mapping.CheckNoUnknownKeys();
+    const YAML::Node node = m.Node("mapping");
+    if (!node || node.IsNull() ||
+        (node.IsScalar() && node.Scalar() == "auto")) {
+      b.auto_mapping = true;
+      b.mapping_line = LineOf(node ? node : m.node());
+    } else if (node.IsMap()) {
+      YamlMap mapping = m.Map("mapping");
+      b.mapping_line = LineOf(node);
+      b.arms[0] = ParseArmMapping(mapping.Map("right"));
+      b.arms[1] = ParseArmMapping(mapping.Map("left"));
+      b.root = mapping.String("root", "");
+      b.root_line = LineOf(mapping.node());
+      mapping.CheckNoUnknownKeys();
+    } else {
+      m.Fail("mapping",
+             "must be 'auto' or {right: {shoulder, elbow, wrist}, left: "
+             "{...}, root: ...}");
+    }
     b.start_s = NonNegativeDouble(m, "start_s", b.start_s);
     b.end_s = FiniteDouble(m, "end_s", b.end_s);
     if (b.end_s >= 0.0 && b.end_s <= b.start_s) {

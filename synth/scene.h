@@ -128,7 +128,12 @@ struct ArmMapping {
 };
 
 struct BvhMotion {
-  std::string file;                // absolute path
+  std::string file;  // absolute path
+  // No `mapping` (or `mapping: auto`) in the scene: the arms' joints are
+  // detected from the clip's hierarchy and names (bvh_mapping.h) and `arms`
+  // is unused; `root` stays empty (the BVH root).
+  bool auto_mapping = false;
+  int mapping_line = 0;            // of `mapping` (or `motion`), for messages
   std::array<ArmMapping, 2> arms;  // indexed by Side
   std::string root;  // joint below the shoulders ("" = the BVH root)
   int root_line = 0;

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <thread>
 
+#include "synth/bvh_mapping.h"
 #include "synth/effects.h"
 #include "synth/png_io.h"
 #include "synth/textures.h"
@@ -312,6 +313,12 @@ SynthSummary RunSynth(const SynthOptions& options) {
                  "qmocap-synth: %s -> %s, %d frames %dx%d at %g Hz, %s\n",
                  options.scene_path.c_str(), options.out_dir.c_str(),
                  scene.frames, w, h, scene.fps, summary.backend.c_str());
+    if (summary.retarget && summary.retarget->auto_mapping) {
+      const RetargetReport& r = *summary.retarget;
+      std::fprintf(
+          stderr, "qmocap-synth: detected the joints of %s: mapping: %s\n",
+          scene.motion.bvh.file.c_str(), MappingYaml(r.arms, r.root).c_str());
+    }
     if (summary.retarget) {
       const RetargetReport& r = *summary.retarget;
       std::fprintf(

@@ -6,6 +6,10 @@ qmocap_test(synth bvh
   SOURCES bvh_test.cc
   DEPS qmocap::synth)
 
+qmocap_test(synth bvh_mapping
+  SOURCES bvh_mapping_test.cc
+  DEPS qmocap::synth)
+
 qmocap_test(synth render
   SOURCES render_test.cc
   DEPS qmocap::synth opencv_imgproc opencv_imgcodecs

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/synth/bvh_clips.h"
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
 
@@ -17,38 +18,17 @@ namespace qmocap::synth {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = M_PI / 180.0;
+using testing::Channels;
+using testing::ElbowRotation;
+using testing::kDeg;
+using testing::KnownPoses;
+using testing::ShoulderRotation;
 
 struct Naming {
   std::string shoulder, elbow, wrist;
 };
 const Naming kCmuShoulder{"Shoulder", "Elbow", "Wrist"};  // RightShoulder...
 const Naming kCmuArm{"Arm", "ForeArm", "Hand"};           // RightArm...
-
-// Z Y X Euler angles (degrees) with R = Rz Ry Rx, the BVH channel order used.
-Eigen::Vector3d ZyxDegrees(const Eigen::Matrix3d& r) {
-  const Eigen::Vector3d e = r.eulerAngles(2, 1, 0);
-  return e / kDeg;
-}
-
-std::string Channels(const Eigen::Matrix3d& r) {
-  const Eigen::Vector3d e = ZyxDegrees(r);
-  std::ostringstream s;
-  s.precision(10);
-  s << e[0] << " " << e[1] << " " << e[2];
-  return s.str();
-}
-
-// The arm's shoulder rotation of kinematics.h, as a BVH joint rotation whose
-// rest pose has the arm hanging along -y.
-Eigen::Matrix3d ShoulderRotation(Side side, double flex, double abd,
-                                 double rot) {
-  const double s = side == Side::kRight ? -1.0 : 1.0;
-  return (Eigen::AngleAxisd(-flex, Eigen::Vector3d::UnitX()) *
-          Eigen::AngleAxisd(s * abd, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(-s * rot, Eigen::Vector3d::UnitY()))
-      .toRotationMatrix();
-}
 
 // A small skeleton: Hips -> Spine -> {Right,Left}<shoulder> -> <elbow> ->
 // <wrist>. `poses` holds one 8-DOF pose per frame; the whole body is turned
@@ -95,9 +75,7 @@ std::string MakeBvh(const Naming& n, const std::vector<Pose>& poses,
                    Eigen::AngleAxisd(-s * M_PI / 2, Eigen::Vector3d::UnitZ())
                        .toRotationMatrix();
       }
-      Eigen::Matrix3d elbow =
-          Eigen::AngleAxisd(-p[d + 3], Eigen::Vector3d::UnitX())
-              .toRotationMatrix();
+      Eigen::Matrix3d elbow = ElbowRotation(p[d + 3]);
       if (t_pose_rest) {
         const double s = side == Side::kRight ? -1.0 : 1.0;
         const Eigen::Matrix3d rest =
@@ -114,13 +92,7 @@ std::string MakeBvh(const Naming& n, const std::vector<Pose>& poses,
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "qmocap_synth_bvh_test" /
-                       ::testing::UnitTest::GetInstance()
-                           ->current_test_info()
-                           ->name();  // per test: ctest runs them in parallel
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
+  return testing::WriteTestFile("qmocap_synth_bvh_test", name, text);
 }
 
 BvhMotion Mapping(const std::string& file, const Naming& n) {
@@ -130,20 +102,6 @@ BvhMotion Mapping(const std::string& file, const Naming& n) {
   m.arms[1] = {"Left" + n.shoulder, "Left" + n.elbow, "Left" + n.wrist, 4};
   m.root = "Hips";
   return m;
-}
-
-std::vector<Pose> KnownPoses() {
-  std::vector<Pose> poses;
-  Pose p;
-  p << 30, 20, 15, 60, 10, 45, -30, 90;
-  poses.push_back(p * kDeg);
-  p << 80, -20, 40, 100, 60, 10, 50, 30;
-  poses.push_back(p * kDeg);
-  p << -30, 70, -60, 45, 120, 30, 10, 120;
-  poses.push_back(p * kDeg);
-  p << 5, 5, 0, 20, 0, 85, 80, 140;
-  poses.push_back(p * kDeg);
-  return poses;
 }
 
 void ExpectRetargets(const Naming& n, double yaw_deg, bool t_pose) {

@@ -1,7 +1,8 @@
 // qmocap-synth as a command: the bench runner's flags work; bad input (a
-// malformed YAML, a missing BVH, a bad mapping, a negative size, a NaN
-// keyframe, an unknown key) gives a message naming the file and the key,
-// exit code 2, and no SEQ_DIR left behind.
+// malformed YAML, a missing BVH, a bad mapping, a skeleton the automatic
+// mapping cannot map, a negative size, a NaN keyframe, an unknown key) gives
+// a message naming the file and the key, exit code 2, and no SEQ_DIR left
+// behind; an automatic mapping is logged.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -173,6 +174,44 @@ TEST(Cli, BadMapping) {
                                "    left: {shoulder: LeftShoulder, elbow: "
                                "LeftElbow, wrist: LeftWrist}\n");
   ExpectBadInput(f, "badmap.yaml:5", "motion.mapping.right.shoulder");
+}
+
+TEST(Cli, UnmappableSkeleton) {
+  // No joint is named like an elbow: the automatic mapping gives up.
+  Write("plain.bvh",
+        "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition "
+        "Yposition Zposition Zrotation Yrotation Xrotation\n  JOINT A\n  "
+        "{\n    OFFSET 1 5 0\n    CHANNELS 3 Zrotation Yrotation "
+        "Xrotation\n    End Site\n    {\n      OFFSET 0 -3 0\n    }\n  "
+        "}\n}\nMOTION\nFrames: 1\nFrame Time: 0.05\n0 0 0 0 0 0 0 0 0\n");
+  const std::string f =
+      Write("nomap.yaml", "fps: 15\nmotion:\n  type: bvh\n  file: plain.bvh\n");
+  ExpectBadInput(f, "nomap.yaml:3", "motion.mapping");
+  const Result r = RunSynthCli(f + " -o " + (Dir() / "seq").string());
+  EXPECT_NE(r.err.find("no right elbow"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(joints: Hips, A)"), std::string::npos) << r.err;
+}
+
+TEST(Cli, AutomaticMappingIsLogged) {
+  const fs::path bvh = kSource / "scenes" / "motion" / "cmu_102_01.bvh";
+  const std::string f = Write(
+      "auto.yaml", "fps: 15\nmotion:\n  type: bvh\n  file: " + bvh.string() +
+                       "\n  mapping: auto\n");
+  const fs::path seq = Dir() / "seq_auto";
+  const Result r = RunSynthCli(f + " -o " + seq.string() +
+                               " --frames 2 --size 64x48 --force");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("qmocap-synth: detected the joints of " +
+                       bvh.lexically_normal().string() +
+                       ": mapping: {right: {shoulder: RightShoulder, elbow: "
+                       "RightElbow, wrist: RightWrist}, left: {shoulder: "
+                       "LeftShoulder, elbow: LeftElbow, wrist: LeftWrist}, "
+                       "root: Hips}\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("qmocap-synth: retargeted "), std::string::npos)
+      << r.err;
+  fs::remove_all(seq);
 }
 
 TEST(Cli, NegativeSize) {

@@ -116,6 +116,35 @@ TEST(SceneErrors, MissingBvhFile) {
   EXPECT_NE(msg.find("no_such.bvh"), std::string::npos) << msg;
 }
 
+TEST(SceneBvh, MappingIsAutomaticWhenAbsentOrAuto) {
+  const std::string bvh =
+      (fs::path(QMOCAP_SOURCE_DIR) / "scenes/motion/cmu_102_01.bvh").string();
+  for (const std::string mapping : {"", "  mapping: auto\n", "  mapping:\n"}) {
+    const Scene s = LoadScene(WriteScene(
+        "auto.yaml", "fps: 15\nmotion:\n  type: bvh\n  file: " + bvh + "\n" +
+                         mapping + "  speed: 0.5\n"));
+    EXPECT_TRUE(s.motion.bvh.auto_mapping) << mapping;
+    EXPECT_GT(s.motion.bvh.mapping_line, 0) << mapping;
+    EXPECT_TRUE(s.motion.bvh.root.empty());
+    EXPECT_TRUE(s.motion.bvh.arms[0].shoulder.empty());
+  }
+  const Scene given = LoadScene((kSuite / "mocap_cmu_131.yaml").string());
+  EXPECT_FALSE(given.motion.bvh.auto_mapping);
+  EXPECT_EQ(given.motion.bvh.arms[0].shoulder, "RightShoulder");
+  EXPECT_EQ(given.motion.bvh.root, "Hips");
+}
+
+TEST(SceneErrors, MappingNeitherAutoNorJoints) {
+  const std::string bvh =
+      (fs::path(QMOCAP_SOURCE_DIR) / "scenes/motion/cmu_102_01.bvh").string();
+  for (const std::string bad : {"automatic", "[a, b]"}) {
+    const std::string msg = LoadError("motion:\n  type: bvh\n  file: " + bvh +
+                                      "\n  mapping: " + bad + "\n");
+    EXPECT_NE(msg.find("motion.mapping"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("must be 'auto'"), std::string::npos) << msg;
+  }
+}
+
 TEST(SceneErrors, KeyframeTimesMustIncrease) {
   const std::string msg = LoadError(
       "motion:\n  dofs:\n    r_elbow_flex:\n      keyframes: [[1, 0.1], [1, "
