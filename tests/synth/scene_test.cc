@@ -61,6 +61,27 @@ TEST(SuiteScenes, EveryScenePassesTheStrictParser) {
   EXPECT_GE(count, 8);
 }
 
+// The variants keep the base scene's motion and seed; they differ in camera,
+// light or background only.
+TEST(VariantScenes, ParseAndKeepTheBaseMotion) {
+  const Scene base =
+      LoadScene((kSuite / "two_arms_mild_clutter.yaml").string());
+  const MotionSource base_motion(base, base.frames);
+  int count = 0;
+  for (const fs::path& path : testing::VariantScenes()) {
+    SCOPED_TRACE(path.string());
+    const Scene s = LoadScene(path.string());
+    EXPECT_EQ(s.seed, base.seed);
+    EXPECT_EQ(s.frames, base.frames);
+    const MotionSource motion(s, s.frames);
+    for (int f = 0; f < s.frames; f += 17) {
+      EXPECT_EQ(motion.At(f / s.fps), base_motion.At(f / base.fps));
+    }
+    ++count;
+  }
+  EXPECT_GE(count, 6);
+}
+
 TEST(SuiteScenes, QuickSubsetNamesExistingScenes) {
   const YAML::Node q = LoadYamlFile((kSuite / "quick.yaml").string());
   ASSERT_TRUE(q["scenes"].IsSequence());
