@@ -16,6 +16,8 @@ filter:                   # section IV, eq. (11)
   estimate_noise_scale: 1.0
   wide_fraction: 0.0      # beyond-paper: share of particles with wider process noise
   wide_noise_scale: 3.0   # their noise, times the process noise
+  flip_fraction: 0.0      # beyond-paper: per-arm probability of a kinematic depth flip
+  flip_prior: 0.002       # prior probability of a flip per frame and arm (weight correction)
   layers: 1               # beyond-paper: annealed layers (1 = plain SIR)
   anneal_rate: 0.5        # beta_l = anneal_rate^(layers-1-l)
   anneal_noise: 0.5       # diffusion before layer l: process_noise * anneal_noise^l

@@ -3,6 +3,7 @@ qmocap_library(tracker
     chamfer.cc
     colour_cost.cc
     config.cc
+    depth_flip.cc
     edge_cost.cc
     features.cc
     input.cc

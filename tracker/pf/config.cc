@@ -102,6 +102,8 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     c.filter.wide_fraction = m.Double("wide_fraction", c.filter.wide_fraction);
     c.filter.wide_noise_scale =
         m.Double("wide_noise_scale", c.filter.wide_noise_scale);
+    c.filter.flip_fraction = m.Double("flip_fraction", c.filter.flip_fraction);
+    c.filter.flip_prior = m.Double("flip_prior", c.filter.flip_prior);
     c.filter.layers = m.Int("layers", c.filter.layers);
     c.filter.anneal_rate = m.Double("anneal_rate", c.filter.anneal_rate);
     c.filter.anneal_noise = m.Double("anneal_noise", c.filter.anneal_noise);
@@ -232,6 +234,8 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"estimate_noise_scale", c.filter.estimate_noise_scale},
         {"wide_fraction", c.filter.wide_fraction},
         {"wide_noise_scale", c.filter.wide_noise_scale},
+        {"flip_fraction", c.filter.flip_fraction},
+        {"flip_prior", c.filter.flip_prior},
         {"layers", c.filter.layers},
         {"anneal_rate", c.filter.anneal_rate},
         {"anneal_noise", c.filter.anneal_noise},

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "tracker/model/error.h"
+#include "tracker/pf/depth_flip.h"
 #include "tracker/pf/rng.h"
 
 namespace qmocap::pf {
@@ -54,6 +55,11 @@ void ParticleFilterOptions::Check(const std::string& source) const {
   Require(std::isfinite(wide_fraction) && wide_fraction >= 0.0 &&
               wide_fraction <= 1.0,
           source, "filter.wide_fraction", "must be in [0, 1]");
+  Require(std::isfinite(flip_fraction) && flip_fraction >= 0.0 &&
+              flip_fraction < 1.0,
+          source, "filter.flip_fraction", "must be in [0, 1)");
+  Require(std::isfinite(flip_prior) && flip_prior > 0.0 && flip_prior < 1.0,
+          source, "filter.flip_prior", "must be in (0, 1)");
   Require(std::isfinite(wide_noise_scale) && wide_noise_scale >= 0.0, source,
           "filter.wide_noise_scale", "must be finite and >= 0");
   Require(layers >= 1 && layers <= 20, source, "filter.layers",
@@ -105,8 +111,16 @@ ParticleFilter::ParticleFilter(const Model& model,
     arm_cost_[s].assign(n, 0.0);
     arm_log_w_[s].assign(n, 0.0);
     arm_w_[s].assign(n, 1.0 / n);
+    proposal_cost_[s].assign(n, 0.0);
   }
   ancestors_.reserve(n);
+  for (Side s : kSides) {
+    bool free = true;
+    for (int d = FirstDof(s); d < FirstDof(s) + kDofsPerArm; ++d) {
+      free = free && !model_.fixed[d];
+    }
+    arm_free_[static_cast<int>(s)] = free;
+  }
 }
 
 void ParticleFilter::Initialise(const Pose& pose) {
@@ -133,9 +147,17 @@ Pose ParticleFilter::Reflect(Pose p) const {
   return p;
 }
 
-void ParticleFilter::Predict(int frame) {
+void ParticleFilter::Predict(int frame, bool measure) {
   const double a = options_.ar_damping;
   const double fraction = options_.estimate_fraction;
+  // Flips only where a measurement follows to correct them.
+  const bool flips =
+      measure && options_.flip_fraction > 0.0 && camera_in_world_;
+  const double flip_cost =
+      flips ? std::log(options_.flip_fraction / options_.flip_prior) : 0.0;
+  const double stay_cost = flips ? std::log((1.0 - options_.flip_fraction) /
+                                            (1.0 - options_.flip_prior))
+                                 : 0.0;
   pool_->ParallelFor(options_.particles, [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) {
       Stream rng(StreamKey(options_.seed, static_cast<std::uint64_t>(frame), 0,
@@ -148,6 +170,7 @@ void ParticleFilter::Predict(int frame) {
                                        options_.process_noise[d] * rng.Normal();
         }
         x_prev_[i] = estimate_;
+        proposal_cost_[0][i] = proposal_cost_[1][i] = 0.0;
       } else {
         // A share of the particles draws with wider noise: the process
         // noise is a two-component mixture, heavy-tailed for fast moves.
@@ -155,11 +178,29 @@ void ParticleFilter::Predict(int frame) {
                                      rng.Uniform() < options_.wide_fraction
                                  ? options_.wide_noise_scale
                                  : 1.0;
+        Pose current = x_[i], previous = x_prev_[i];
+        if (flips) {
+          for (Side s : kSides) {
+            const int arm = static_cast<int>(s);
+            proposal_cost_[arm][i] = 0.0;
+            if (!arm_free_[arm]) continue;
+            proposal_cost_[arm][i] = stay_cost;
+            if (!(rng.Uniform() < options_.flip_fraction)) continue;
+            const ArmFlips f =
+                DepthFlips(model_, current, s, *camera_in_world_);
+            if (f.count == 0) continue;
+            const int k = std::min(f.count - 1,
+                                   static_cast<int>(rng.Uniform() * f.count));
+            current.segment<kDofsPerArm>(FirstDof(s)) = f.angles[k];
+            previous.segment<kDofsPerArm>(FirstDof(s)) = f.angles[k];
+            proposal_cost_[arm][i] = flip_cost;
+          }
+        }
         for (int d = 0; d < kNumDofs; ++d) {
-          next[d] = x_[i][d] + a * (x_[i][d] - x_prev_[i][d]) +
+          next[d] = current[d] + a * (current[d] - previous[d]) +
                     scale * options_.process_noise[d] * rng.Normal();
         }
-        x_prev_[i] = x_[i];
+        x_prev_[i] = current;
       }
       x_[i] = Reflect(next);
     }
@@ -185,7 +226,10 @@ void ParticleFilter::Diffuse(int frame, int layer) {
 void ParticleFilter::Evaluate(ParticleCost* cost) {
   if (!options_.partitioned) {
     pool_->ParallelFor(options_.particles, [&](int begin, int end, int worker) {
-      for (int i = begin; i < end; ++i) cost_[i] = cost->Cost(x_[i], worker);
+      for (int i = begin; i < end; ++i) {
+        cost_[i] = cost->Cost(x_[i], worker) + proposal_cost_[0][i] +
+                   proposal_cost_[1][i];
+      }
     });
     return;
   }
@@ -193,9 +237,9 @@ void ParticleFilter::Evaluate(ParticleCost* cost) {
     std::array<double, 2> arm;
     for (int i = begin; i < end; ++i) {
       cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
-      arm_cost_[0][i] = arm[0];
-      arm_cost_[1][i] = arm[1];
-      cost_[i] = shared_cost_[i] + arm[0] + arm[1];
+      arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
+      arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
+      cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
     }
   });
 }
@@ -317,6 +361,11 @@ void ParticleFilter::Resample(int frame, int layer) {
   }
   x_.swap(scratch_x_);
   x_prev_.swap(scratch_prev_);
+  // The flip correction is in the weights just used; annealed layers after
+  // this resampling start without it.
+  for (int a = 0; a < 2; ++a) {
+    std::fill(proposal_cost_[a].begin(), proposal_cost_[a].end(), 0.0);
+  }
   std::fill(w_.begin(), w_.end(), 1.0 / n);
   std::fill(log_w_.begin(), log_w_.end(), -std::log(static_cast<double>(n)));
 }
@@ -325,7 +374,7 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
                                        bool measure) {
   FilterStepSummary summary;
   auto t0 = std::chrono::steady_clock::now();
-  Predict(frame);
+  Predict(frame, measure);
   if (!measure) {
     ComputeEstimate();
     double sum_sq = 0.0;

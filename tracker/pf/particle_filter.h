@@ -13,7 +13,9 @@
 //     previous estimate instead of from its own dynamics (recovers from
 //     drift);
 //   * `layers` > 1: annealed layers (Deutscher et al., ref. [7]) - weight with
-//     cost * beta_l, resample, diffuse with shrinking noise, repeat.
+//     cost * beta_l, resample, diffuse with shrinking noise, repeat;
+//   * `flip_fraction`: kinematic depth flips of an arm (depth_flip.h) as a
+//     proposal, with the importance-weight correction of `flip_prior`.
 //
 // Determinism: every particle draws from its own stream keyed by
 // (seed, frame, layer, particle); costs are evaluated in parallel into
@@ -24,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +90,17 @@ struct ParticleFilterOptions {
   // with a good right arm and a bad left arm passes on its right arm. The
   // estimate of each arm is the mean under that arm's weights.
   bool partitioned = true;
+  // Beyond-paper kinematic jumps (depth_flip.h): each frame, each fully free
+  // arm of a particle is replaced with probability flip_fraction by one of
+  // its depth flips (chosen uniformly, with zero velocity) before the
+  // dynamics. Needs the camera centre (SetCameraCentre); 0 = off.
+  double flip_fraction = 0.0;
+  // Prior probability per frame and arm of a depth flip in the motion model.
+  // The flips are a proposal; the importance weight corrects for it: a
+  // flipped arm is charged log(flip_fraction / flip_prior), the others
+  // log((1 - flip_fraction) / (1 - flip_prior)), so a flip wins only where
+  // the image favours it clearly. flip_prior = flip_fraction: no charge.
+  double flip_prior = 0.002;
 
   static std::array<double, kNumDofs> UniformNoise(double sigma);
   // Throws InputError naming the field (with `source` as file).
@@ -107,6 +121,11 @@ class ParticleFilter {
   ParticleFilter(const Model& model, ParticleFilterOptions options,
                  ThreadPool* pool);
 
+  // The camera centre in the body frame, for the depth flips.
+  void SetCameraCentre(const Eigen::Vector3d& camera_in_world) {
+    camera_in_world_ = camera_in_world;
+  }
+
   // All particles at `pose` (clamped to the limits) with zero velocity.
   void Initialise(const Pose& pose);
 
@@ -123,7 +142,7 @@ class ParticleFilter {
   const ParticleFilterOptions& options() const { return options_; }
 
  private:
-  void Predict(int frame);
+  void Predict(int frame, bool measure);
   void Diffuse(int frame, int layer);
   void Evaluate(ParticleCost* cost);
   // log_w_ += -beta * cost_, normalise into w_ (and the arms' weights);
@@ -136,6 +155,8 @@ class ParticleFilter {
 
   Model model_;
   ParticleFilterOptions options_;
+  std::optional<Eigen::Vector3d> camera_in_world_;
+  std::array<bool, 2> arm_free_{};
   ThreadPool* pool_;
   Pose initial_ = Pose::Zero();
   Pose estimate_ = Pose::Zero();
@@ -143,6 +164,8 @@ class ParticleFilter {
   std::vector<Pose> scratch_x_, scratch_prev_;
   std::vector<double> cost_, log_w_, w_;
   std::vector<double> shared_cost_;
+  // Importance correction of the flip proposal, per arm and particle.
+  std::array<std::vector<double>, 2> proposal_cost_;
   std::array<std::vector<double>, 2> arm_cost_, arm_log_w_, arm_w_;
   std::vector<int> ancestors_;
   std::array<std::vector<int>, 2> arm_ancestors_;

@@ -96,6 +96,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   FeatureExtractor extractor(config.features);
   Likelihood likelihood(model, camera, config.likelihood, options.threads);
   ParticleFilter filter(model, config.filter, &pool);
+  filter.SetCameraCentre(camera.CentreInWorld());
   filter.Initialise(setup->initial);
 
   std::unique_ptr<OverlayWriter> overlay;

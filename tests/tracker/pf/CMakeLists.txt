@@ -11,6 +11,7 @@ qmocap_set_warnings(qmocap_write_test_sequence)
 qmocap_test(tracker pf
   SOURCES
     particle_filter_test.cc
+    depth_flip_test.cc
     chamfer_test.cc
     cost_terms_test.cc
     tracker_test.cc

@@ -462,6 +462,13 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   EXPECT_EQ(e.filter.particles, 77);
   EXPECT_NEAR(e.filter.process_noise[0], 2 * kDeg, 1e-12);
   EXPECT_NEAR(e.filter.process_noise[3], 5 * kDeg, 1e-12);
+  std::ofstream(dir / "flips.yaml")
+      << "filter: {flip_fraction: 0.1, flip_prior: 0.01}\n";
+  const TrackerConfig fl = LoadTrackerConfig((dir / "flips.yaml").string());
+  EXPECT_EQ(fl.filter.flip_fraction, 0.1);
+  EXPECT_EQ(fl.filter.flip_prior, 0.01);
+  std::ofstream(dir / "bad_flip.yaml") << "filter: {flip_fraction: 1.0}\n";
+  EXPECT_THROW(LoadTrackerConfig((dir / "bad_flip.yaml").string()), InputError);
   std::ofstream(dir / "weights.yaml")
       << "prior: {dof_weight: {default: 0, l_shoulder_rot: 2.5}}\n";
   const TrackerConfig w = LoadTrackerConfig((dir / "weights.yaml").string());
