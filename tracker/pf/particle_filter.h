@@ -8,7 +8,7 @@
 // Weights are kept in the log domain (eq. 16 is exp(-cost)), so sharp costs
 // and many particles never underflow.
 //
-// Beyond the paper, both off by default except where noted:
+// Beyond the paper, all off by default:
 //   * `estimate_fraction`: a fraction of the particles is drawn around the
 //     previous estimate instead of from its own dynamics (recovers from
 //     drift);
