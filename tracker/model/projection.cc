@@ -398,6 +398,8 @@ ModelProjector::ModelProjector(const Model& model, ProjectionOptions options)
   options_.Check();
   for (int p = 0; p < kNumParts; ++p) quadrics_[p] = QuadricInPart(shapes_[p]);
   pieces_.reserve(kNumParts * (2 + 2 * options_.ellipse_segments));
+  for (PartCache& c : cache_)
+    c.pieces.reserve(2 + 2 * options_.ellipse_segments);
 }
 
 void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
@@ -405,15 +407,33 @@ void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
   out->Clear();
   pieces_.clear();
   closed_form_fallbacks_ = 0;
+  const bool same_k = camera.K == cached_k_;
+  cached_k_ = camera.K;
   for (int p = 0; p < kNumParts; ++p) {
     const Eigen::Isometry3d camera_from_part =
         camera.camera_from_world * kin.world_from_part[p];
+    PartCache& cache = cache_[p];
+    // A part that has not moved relative to the camera (the torso and head,
+    // fixed DOFs) projects as last time: the same inputs give the same
+    // outputs, so the cache is exact.
+    if (cache.valid && same_k &&
+        camera_from_part.matrix() == cache.camera_from_part.matrix()) {
+      // solids_[p] and kinds_[p] still hold this part's last results.
+      pieces_.insert(pieces_.end(), cache.pieces.begin(), cache.pieces.end());
+      closed_form_fallbacks_ += cache.fallback ? 1 : 0;
+      continue;
+    }
     solids_[p] = MakePartSolid(quadrics_[p], shapes_[p], camera_from_part,
                                options_.near_m);
     bool fallback = false;
+    const std::size_t first = pieces_.size();
     kinds_[p] = ProjectWithSolid(shapes_[p], solids_[p], camera_from_part,
                                  camera.K, options_, p, &pieces_, &fallback);
     closed_form_fallbacks_ += fallback ? 1 : 0;
+    cache.valid = true;
+    cache.camera_from_part = camera_from_part;
+    cache.fallback = fallback;
+    cache.pieces.assign(pieces_.begin() + first, pieces_.end());
   }
   for (const OutlinePiece& s : pieces_) {
     out->outline.push_back({s.a, s.b, s.part});

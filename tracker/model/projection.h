@@ -145,6 +145,16 @@ class ModelProjector {
   std::array<OutlineKind, kNumParts> kinds_{};
   int closed_form_fallbacks_ = 0;
   std::vector<OutlinePiece> pieces_;
+  // The last projection of each part, reused while the part's pose in the
+  // camera frame and K are bit-identical.
+  struct PartCache {
+    bool valid = false;
+    Eigen::Isometry3d camera_from_part = Eigen::Isometry3d::Identity();
+    bool fallback = false;
+    std::vector<OutlinePiece> pieces;
+  };
+  std::array<PartCache, kNumParts> cache_;
+  Eigen::Matrix3d cached_k_ = Eigen::Matrix3d::Zero();
   HiddenLineRemover remover_;
 };
 

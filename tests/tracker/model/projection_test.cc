@@ -526,6 +526,44 @@ TEST(ModelProjection, NoNaNForRandomPosesAndCameras) {
   }
 }
 
+// A projector reuses the projection of parts that did not move relative to
+// the camera (the torso and head between particles); its output must be
+// exactly that of a fresh projector, also when the arms, the camera's pose or
+// its K change between calls.
+TEST(ModelProjection, ReusedProjectorMatchesAFreshOne) {
+  const Model model;
+  ModelProjector reused(model);
+  ProjectedModel a, b;
+  std::mt19937_64 rng(11);
+  Camera camera = Camera::Default();
+  Pose pose = test::RandomPose(model, rng);
+  for (int trial = 0; trial < 400; ++trial) {
+    if (trial % 50 == 49) camera = test::RandomCamera(rng, 1.5, 4.0);
+    if (trial % 50 == 24) camera.K(0, 0) *= 1.01;
+    // Most calls move one arm only, as between particles of a partition.
+    const Pose other = test::RandomPose(model, rng);
+    for (int d = 0; d < kNumDofs; ++d) {
+      if (trial % 3 == 0 || (d < kDofsPerArm) == (trial % 2 == 0)) {
+        pose[d] = other[d];
+      }
+    }
+    const Kinematics kin = ForwardKinematics(model, pose);
+    reused.Project(kin, camera, &a);
+    ModelProjector fresh(model);
+    fresh.Project(kin, camera, &b);
+    ASSERT_EQ(a.visible.size(), b.visible.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < a.visible.size(); ++i) {
+      ASSERT_EQ(a.visible[i].a, b.visible[i].a) << "trial " << trial;
+      ASSERT_EQ(a.visible[i].b, b.visible[i].b) << "trial " << trial;
+      ASSERT_EQ(a.visible[i].part, b.visible[i].part);
+    }
+    ASSERT_EQ(a.outline.size(), b.outline.size());
+    ASSERT_EQ(a.outline_length_px, b.outline_length_px);
+    ASSERT_EQ(a.visible_length_px, b.visible_length_px);
+    ASSERT_EQ(reused.last_kinds(), fresh.last_kinds());
+  }
+}
+
 TEST(ModelProjection, DefaultViewHasEveryPart) {
   const Model model;
   ModelProjector projector(model);
