@@ -34,8 +34,8 @@ features:                 # sections IV-A and IV-C
   motion_min_diff: 6.0
   min_gradient: 4.0
   motion_dilate_px: 1
-  scale: auto             # processing resolution: auto | a factor in (0, 1]
-  reference_px_per_m: 220.0  # auto: downscale when the person is > 1.25x this
+  scale: auto             # processing resolution: auto | a factor in (0, 2]
+  reference_px_per_m: 220.0  # auto: resize when the person is 1.25x off this
 
 edges:                    # eqs. (12) and (13)
   sample_step_px: 4.0

@@ -142,8 +142,8 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
         f.scale = 0.0;
       } else {
         f.scale = m.Double("scale", f.scale);
-        if (!(f.scale > 0.0 && f.scale <= 1.0)) {
-          m.Fail("scale", "must be 'auto' or a number in (0, 1], got " +
+        if (!(f.scale > 0.0 && f.scale <= kMaxProcessingScale)) {
+          m.Fail("scale", "must be 'auto' or a number in (0, 2], got " +
                               std::to_string(f.scale));
         }
       }

@@ -41,8 +41,8 @@ void FeatureOptions::Check(const std::string& source) const {
           "must be > 0");
   Require(colour_bins >= 2 && colour_bins <= 64, source, "colour.bins",
           "must be in [2, 64]");
-  Require(std::isfinite(scale) && scale >= 0.0 && scale <= 1.0, source,
-          "features.scale", "must be 'auto' or a number in (0, 1]");
+  Require(std::isfinite(scale) && scale >= 0.0 && scale <= kMaxProcessingScale,
+          source, "features.scale", "must be 'auto' or a number in (0, 2]");
   Require(std::isfinite(reference_px_per_m) && reference_px_per_m > 0.0, source,
           "features.reference_px_per_m", "must be > 0");
 }
@@ -58,9 +58,14 @@ ProcessingView MakeProcessingView(const FeatureOptions& options,
   double s = options.scale;
   if (s == 0.0) {
     const double ppm = PixelsPerMetre(input);
-    s = ppm > kAutoScaleSlack * options.reference_px_per_m
-            ? options.reference_px_per_m / ppm
-            : 1.0;
+    const double ratio = ppm > 0.0 ? options.reference_px_per_m / ppm : 1.0;
+    s = ratio * kAutoScaleSlack < 1.0 || ratio > kAutoScaleSlack ? ratio : 1.0;
+    if (s > 1.0) {
+      const double pixels = static_cast<double>(input.width) * input.height;
+      s = std::min(
+          {s, kMaxProcessingScale,
+           std::max(1.0, std::sqrt(kMaxAutoProcessingPixels / pixels))});
+    }
   }
   ProcessingView v;
   v.camera = input;
@@ -113,9 +118,9 @@ void ProcessingView::Resize(const cv::Mat& frame, cv::Mat* out) const {
     *out = frame;
     return;
   }
-  // Area averaging: the anti-aliased downscale.
+  // Area averaging: the anti-aliased downscale; bilinear up.
   cv::resize(frame, *out, cv::Size(camera.width, camera.height), 0.0, 0.0,
-             cv::INTER_AREA);
+             camera.width < frame.cols ? cv::INTER_AREA : cv::INTER_LINEAR);
 }
 
 FeatureExtractor::FeatureExtractor(FeatureOptions options) : options_(options) {

@@ -52,20 +52,25 @@ struct FeatureOptions {
   // Also give, for every pixel, the gradient orientation of its nearest edge
   // pixel (for the oriented contour matching of edge_cost.h; beyond-paper).
   bool orientation = true;
-  // The resolution the frames are processed at (ProcessingScale below):
-  // `scale` in (0, 1] is a fixed factor; 0 (auto) downscales frames in which
-  // the person would appear at more than kAutoScaleSlack times
-  // `reference_px_per_m` image pixels per metre to that size, so that the
-  // pixel-valued parameters (truncation, sampling step, cost scales) keep
-  // their meaning whatever the camera's resolution and focal length.
+  // The resolution the frames are processed at (MakeProcessingView below):
+  // `scale` in (0, kMaxProcessingScale] is a fixed factor; 0 (auto) resizes
+  // frames in which the person appears more than kAutoScaleSlack times larger
+  // or smaller than `reference_px_per_m` image pixels per metre to that size,
+  // so that the pixel-valued parameters (truncation, sampling step, cost
+  // scales) keep their meaning whatever the camera's resolution, focal length
+  // and distance.
   double scale = 0.0;
   double reference_px_per_m = 220.0;
 
   void Check(const std::string& source = "tracker config") const;
 };
 
-// Auto scale keeps full resolution up to this much above the reference.
+// Auto scale keeps the input size within this factor of the reference.
 inline constexpr double kAutoScaleSlack = 1.25;
+// Upscaling is limited to this factor and, for auto, to this many processed
+// pixels (the cost of the image features grows with them).
+inline constexpr double kMaxProcessingScale = 2.0;
+inline constexpr double kMaxAutoProcessingPixels = 2.0e6;
 
 // Where the frames of a camera are processed: the camera for the processing
 // image (RescaleCamera of the input one), and whether frames are resized.

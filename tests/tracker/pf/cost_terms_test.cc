@@ -112,7 +112,7 @@ TEST(FeatureOptions, CheckNamesTheField) {
   }
 }
 
-TEST(ProcessingView, AutoKeepsTheDefaultCameraAndDownscalesSharperOnes) {
+TEST(ProcessingView, AutoKeepsTheDefaultCameraAndResizesOthers) {
   FeatureOptions o;
   const Camera vga = Camera::Default(640, 480);
   const ProcessingView same = MakeProcessingView(o, vga);
@@ -133,6 +133,26 @@ TEST(ProcessingView, AutoKeepsTheDefaultCameraAndDownscalesSharperOnes) {
   near.K(0, 0) *= 1.2;
   near.K(1, 1) *= 1.2;
   EXPECT_FALSE(MakeProcessingView(o, near).resized);
+  // A person 0.6 times as large in pixels: upscaled to the reference.
+  Camera far = vga;
+  far.K(0, 0) *= 0.6;
+  far.K(1, 1) *= 0.6;
+  const ProcessingView up = MakeProcessingView(o, far);
+  ASSERT_TRUE(up.resized);
+  EXPECT_NEAR(up.scale, o.reference_px_per_m / PixelsPerMetre(far), 1e-12);
+  EXPECT_NEAR(PixelsPerMetre(up.camera), o.reference_px_per_m, 2.0);
+  // Still smaller: upscaling stops at kMaxProcessingScale.
+  far.K(0, 0) *= 0.5;
+  far.K(1, 1) *= 0.5;
+  EXPECT_EQ(MakeProcessingView(o, far).scale, kMaxProcessingScale);
+  // A large image is not upscaled beyond kMaxAutoProcessingPixels.
+  Camera wide = Camera::Default(1280, 960);
+  wide.K(0, 0) *= 0.25;
+  wide.K(1, 1) *= 0.25;
+  const ProcessingView capped = MakeProcessingView(o, wide);
+  EXPECT_NEAR(static_cast<double>(capped.camera.width) * capped.camera.height,
+              kMaxAutoProcessingPixels, 0.005 * kMaxAutoProcessingPixels);
+  EXPECT_GT(capped.scale, 1.2);
   // A fixed factor.
   o.scale = 0.5;
   const ProcessingView fixed = MakeProcessingView(o, vga);
@@ -140,6 +160,8 @@ TEST(ProcessingView, AutoKeepsTheDefaultCameraAndDownscalesSharperOnes) {
   EXPECT_EQ(fixed.camera.width, 320);
   EXPECT_EQ(fixed.camera.height, 240);
   o.scale = 1.5;
+  EXPECT_NO_THROW(o.Check());
+  o.scale = 2.5;
   EXPECT_THROW(o.Check(), InputError);
 }
 

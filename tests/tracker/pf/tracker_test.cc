@@ -480,7 +480,7 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   std::ofstream(dir / "auto.yaml") << "features: {scale: auto}\n";
   EXPECT_EQ(LoadTrackerConfig((dir / "auto.yaml").string()).features.scale,
             0.0);
-  for (const char* bad : {"2", "0", "big"}) {
+  for (const char* bad : {"3", "0", "big"}) {
     std::ofstream(dir / "bad_scale.yaml")
         << "features: {scale: " << bad << "}\n";
     try {
