@@ -69,6 +69,8 @@ ProcessingView MakeProcessingView(const FeatureOptions& options,
   }
   ProcessingView v;
   v.camera = input;
+  v.input_width = input.width;
+  v.input_height = input.height;
   v.scale = s;
   // At least 32 pixels a side.
   const int w = std::max(std::min(32, input.width),
@@ -82,34 +84,31 @@ ProcessingView MakeProcessingView(const FeatureOptions& options,
   return v;
 }
 
-Eigen::Vector2d ProcessingView::ToInput(const Eigen::Vector2d& uv,
-                                        const Camera& input) const {
+Eigen::Vector2d ProcessingView::ToInput(const Eigen::Vector2d& uv) const {
   if (!resized) return uv;
-  return Eigen::Vector2d((uv.x() + 0.5) * input.width / camera.width - 0.5,
-                         (uv.y() + 0.5) * input.height / camera.height - 0.5);
+  return Eigen::Vector2d((uv.x() + 0.5) * input_width / camera.width - 0.5,
+                         (uv.y() + 0.5) * input_height / camera.height - 0.5);
 }
 
-cv::Rect ProcessingView::ToProcessing(const cv::Rect& r,
-                                      const Camera& input) const {
+cv::Rect ProcessingView::ToProcessing(const cv::Rect& r) const {
   if (!resized) return r;
-  const double sx = static_cast<double>(camera.width) / input.width;
-  const double sy = static_cast<double>(camera.height) / input.height;
-  const int x0 = static_cast<int>(std::floor(r.x * sx));
-  const int y0 = static_cast<int>(std::floor(r.y * sy));
-  const int x1 = static_cast<int>(std::ceil((r.x + r.width) * sx));
-  const int y1 = static_cast<int>(std::ceil((r.y + r.height) * sy));
+  const Eigen::Vector2d s(static_cast<double>(camera.width) / input_width,
+                          static_cast<double>(camera.height) / input_height);
+  const int x0 = static_cast<int>(std::floor(r.x * s.x()));
+  const int y0 = static_cast<int>(std::floor(r.y * s.y()));
+  const int x1 = static_cast<int>(std::ceil((r.x + r.width) * s.x()));
+  const int y1 = static_cast<int>(std::ceil((r.y + r.height) * s.y()));
   return cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0)) &
          cv::Rect(0, 0, camera.width, camera.height);
 }
 
-cv::Rect ProcessingView::ToInput(const cv::Rect& r, const Camera& input) const {
+cv::Rect ProcessingView::ToInput(const cv::Rect& r) const {
   if (!resized) return r;
-  const double sx = static_cast<double>(input.width) / camera.width;
-  const double sy = static_cast<double>(input.height) / camera.height;
-  const int x0 = static_cast<int>(std::lround(r.x * sx));
-  const int y0 = static_cast<int>(std::lround(r.y * sy));
-  const int x1 = static_cast<int>(std::lround((r.x + r.width) * sx));
-  const int y1 = static_cast<int>(std::lround((r.y + r.height) * sy));
+  const Eigen::Vector2d s = InputPerPixel();
+  const int x0 = static_cast<int>(std::lround(r.x * s.x()));
+  const int y0 = static_cast<int>(std::lround(r.y * s.y()));
+  const int x1 = static_cast<int>(std::lround((r.x + r.width) * s.x()));
+  const int y1 = static_cast<int>(std::lround((r.y + r.height) * s.y()));
   return cv::Rect(x0, y0, x1 - x0, y1 - y0);
 }
 

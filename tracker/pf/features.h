@@ -76,12 +76,19 @@ inline constexpr double kMaxAutoProcessingPixels = 2.0e6;
 // image (RescaleCamera of the input one), and whether frames are resized.
 struct ProcessingView {
   Camera camera;
+  int input_width = 0;
+  int input_height = 0;
   double scale = 1.0;  // nominal factor (processing / input)
   bool resized = false;
+  // Input pixels per processing pixel, along x and y.
+  Eigen::Vector2d InputPerPixel() const {
+    return Eigen::Vector2d(static_cast<double>(input_width) / camera.width,
+                           static_cast<double>(input_height) / camera.height);
+  }
   // Pixel coordinates between the two images (camera.h pixel grid).
-  Eigen::Vector2d ToInput(const Eigen::Vector2d& uv, const Camera& input) const;
-  cv::Rect ToProcessing(const cv::Rect& r, const Camera& input) const;
-  cv::Rect ToInput(const cv::Rect& r, const Camera& input) const;
+  Eigen::Vector2d ToInput(const Eigen::Vector2d& uv) const;
+  cv::Rect ToProcessing(const cv::Rect& r) const;
+  cv::Rect ToInput(const cv::Rect& r) const;
   // `frame` (input size) at the processing size; shares data when not
   // resized.
   void Resize(const cv::Mat& frame, cv::Mat* out) const;

@@ -84,9 +84,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   // (hand rectangles, the overlay) is in input pixels.
   const ProcessingView view = MakeProcessingView(config.features, input_camera);
   const Camera& camera = view.camera;
-  const Eigen::Vector2d to_input(
-      static_cast<double>(input_camera.width) / camera.width,
-      static_cast<double>(input_camera.height) / camera.height);
+  const Eigen::Vector2d to_input = view.InputPerPixel();
   TrackSummary summary;
   summary.processing_width = camera.width;
   summary.processing_height = camera.height;
@@ -138,7 +136,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     std::array<std::optional<cv::Rect>, 2> rects;
     for (int i = 0; i < 2; ++i) {
       if (setup->hand_rect[i]) {
-        rects[i] = view.ToProcessing(*setup->hand_rect[i], input_camera);
+        rects[i] = view.ToProcessing(*setup->hand_rect[i]);
       }
     }
     if (!rects[0] && !rects[1]) {
@@ -155,7 +153,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
             HistogramOfRect(features.bins, features.colour_bins, *rects[i]);
         summary.reference_rect[i] = setup->hand_rect[i]
                                         ? *setup->hand_rect[i]
-                                        : view.ToInput(*rects[i], input_camera);
+                                        : view.ToInput(*rects[i]);
       }
     }
     for (Side s : kSides) {

@@ -175,12 +175,12 @@ TEST(ProcessingView, PixelsMapBetweenTheTwoImages) {
     const std::optional<Eigen::Vector2d> in = big.Project(x);
     const std::optional<Eigen::Vector2d> proc = v.camera.Project(x);
     ASSERT_TRUE(in && proc);
-    EXPECT_LT((v.ToInput(*proc, big) - *in).norm(), 1e-9);
+    EXPECT_LT((v.ToInput(*proc) - *in).norm(), 1e-9);
   }
   // A rectangle keeps covering the same region (rounded outwards).
   const cv::Rect r(401, 300, 37, 21);
-  const cv::Rect p = v.ToProcessing(r, big);
-  const cv::Rect back = v.ToInput(p, big);
+  const cv::Rect p = v.ToProcessing(r);
+  const cv::Rect back = v.ToInput(p);
   EXPECT_EQ(back & r, r);
   EXPECT_LE(back.width, r.width + 4);
   // The frame itself: area-averaged to the processing size.
