@@ -161,7 +161,8 @@ int ChordCrossings(const PartSolid& solid, const Eigen::Vector3d& a,
   return count;
 }
 
-void HiddenLineRemover::FindPartPairs(std::span<const OutlinePiece> outline) {
+void HiddenLineRemover::FindPartPairs(std::span<const OutlinePiece> outline,
+                                      unsigned output_parts) {
   hits_.clear();
   const auto inside = [](const Eigen::Vector4d& piece,
                          const Eigen::Vector4d& box) {
@@ -171,6 +172,8 @@ void HiddenLineRemover::FindPartPairs(std::span<const OutlinePiece> outline) {
     if (part_begin_[p] == part_begin_[p + 1]) continue;
     for (int q = p + 1; q < kNumParts; ++q) {
       if (part_begin_[q] == part_begin_[q + 1]) continue;
+      // Crossings only cut pieces of the parts that are output.
+      if ((output_parts & ((1u << p) | (1u << q))) == 0) continue;
       if (has_box_[p] && has_box_[q] && !BoxesOverlap(boxes_[p], boxes_[q])) {
         continue;
       }
@@ -207,7 +210,11 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
                             IntersectionMethod method,
                             std::vector<ContourSegment>* visible,
                             std::array<double, kNumParts>* visible_length_px,
-                            std::vector<SubPiece>* sub_pieces) {
+                            std::vector<SubPiece>* sub_pieces,
+                            unsigned output_parts) {
+  const auto output = [&](int part) {
+    return ((output_parts >> part) & 1u) != 0;
+  };
   const int n = static_cast<int>(outline.size());
   // Per-part ranges (the outline is grouped by part, in id order) and image
   // boxes: of the pieces (for the crossings) and, with a margin for the arcs'
@@ -251,7 +258,7 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
   // wholly behind it.
   for (int p = 0; p < kNumParts; ++p) {
     occluders_[p] = 0;
-    if (part_begin_[p + 1] == part_begin_[p]) continue;
+    if (part_begin_[p + 1] == part_begin_[p] || !output(p)) continue;
     for (int q = 0; q < kNumParts; ++q) {
       if (q == p || !solids[q].present || solids[q].z_min >= solids[p].z_max) {
         continue;
@@ -277,7 +284,7 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
   }
 
   if (method == IntersectionMethod::kPartPairs && grouped) {
-    FindPartPairs(outline);
+    FindPartPairs(outline, output_parts);
   } else {
     segments_.clear();
     groups_.clear();
@@ -294,13 +301,14 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
 
   cuts_.clear();
   for (const StrictIntersection& h : hits_) {
-    cuts_.emplace_back(h.i, h.ti);
-    cuts_.emplace_back(h.j, h.tj);
+    if (output(outline[h.i].part)) cuts_.emplace_back(h.i, h.ti);
+    if (output(outline[h.j].part)) cuts_.emplace_back(h.j, h.tj);
   }
   // Where a chord pierces another part, mapped to the image parameter (the
   // inverse of the perspective-correct interpolation below).
   for (int i = 0; i < n; ++i) {
     const OutlinePiece& s = outline[i];
+    if (!output(s.part)) continue;
     const unsigned candidates = touching_[s.part] & occluders_[s.part];
     if (candidates == 0) continue;
     const Eigen::Vector3d lo = s.a_in_camera.cwiseMin(s.b_in_camera);
@@ -395,6 +403,7 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
   for (int i = 0; i < n; ++i) {
     const OutlinePiece& s = outline[i];
     if (!(s.continues && i > 0 && outline[i - 1].part == s.part)) flush();
+    if (!output(s.part)) continue;  // no cuts were kept for it
     double t0 = 0.0;
     while (true) {
       double t1 = 1.0;

@@ -103,12 +103,18 @@ class HiddenLineRemover {
   // Appends the unoccluded sub-pieces of `outline` to `visible` and adds
   // their lengths to `visible_length_px`. `solids` has one entry per part.
   // When `sub_pieces` is given, every sub-piece, kept or not, is appended to
-  // it (for tests).
+  // it (for tests). Only the parts whose bit is set in `output_parts` (bit p:
+  // part p) are split and tested; the others still cut and hide them but get
+  // no output of their own, and their visibility is not computed. The output
+  // of a part does not depend on which other parts are output.
   void Run(std::span<const OutlinePiece> outline,
            std::span<const PartSolid> solids, double near_m,
            IntersectionMethod method, std::vector<ContourSegment>* visible,
            std::array<double, kNumParts>* visible_length_px,
-           std::vector<SubPiece>* sub_pieces = nullptr);
+           std::vector<SubPiece>* sub_pieces = nullptr,
+           unsigned output_parts = kAllParts);
+
+  static constexpr unsigned kAllParts = (1u << kNumParts) - 1;
 
   // The strict intersections found by the last Run (indices into `outline`).
   const std::vector<StrictIntersection>& last_intersections() const {
@@ -116,7 +122,8 @@ class HiddenLineRemover {
   }
 
  private:
-  void FindPartPairs(std::span<const OutlinePiece> outline);
+  void FindPartPairs(std::span<const OutlinePiece> outline,
+                     unsigned output_parts);
 
   std::vector<Eigen::Vector4d> piece_boxes_;  // min x, min y, max x, max y
   std::vector<int> near_p_;

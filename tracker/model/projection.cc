@@ -403,7 +403,7 @@ ModelProjector::ModelProjector(const Model& model, ProjectionOptions options)
 }
 
 void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
-                             ProjectedModel* out) {
+                             ProjectedModel* out, unsigned output_parts) {
   out->Clear();
   pieces_.clear();
   closed_form_fallbacks_ = 0;
@@ -440,12 +440,18 @@ void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
     out->outline_length_px[s.part] += (s.b - s.a).norm();
   }
   if (!options_.hidden_lines) {
-    out->visible = out->outline;
-    out->visible_length_px = out->outline_length_px;
+    for (const ContourSegment& s : out->outline) {
+      if (((output_parts >> s.part) & 1u) != 0) out->visible.push_back(s);
+    }
+    for (int p = 0; p < kNumParts; ++p) {
+      if (((output_parts >> p) & 1u) != 0) {
+        out->visible_length_px[p] = out->outline_length_px[p];
+      }
+    }
     return;
   }
   remover_.Run(pieces_, solids_, options_.near_m, options_.intersections,
-               &out->visible, &out->visible_length_px);
+               &out->visible, &out->visible_length_px, nullptr, output_parts);
 }
 
 bool ModelProjector::IsOccluded(const Kinematics& kin, const Camera& camera,

@@ -103,9 +103,13 @@ class ModelProjector {
  public:
   explicit ModelProjector(const Model& model, ProjectionOptions options = {});
 
-  // Fills `out` (cleared first) for the pose given by `kin`.
-  void Project(const Kinematics& kin, const Camera& camera,
-               ProjectedModel* out);
+  // Fills `out` (cleared first) for the pose given by `kin`. Only the parts
+  // whose bit is set in `output_parts` (bit p: part p) get visible pieces; the
+  // others still occlude and cut them, and every part's outline is returned.
+  // A part's visible pieces are the same whatever the other bits are, so a
+  // caller that samples only some parts can skip the visibility of the rest.
+  void Project(const Kinematics& kin, const Camera& camera, ProjectedModel* out,
+               unsigned output_parts = HiddenLineRemover::kAllParts);
 
   // Whether the world point is hidden from the camera by any part other than
   // `skip_part` (-1: none), by the midpoint ray test of III-B. A point not in

@@ -18,6 +18,19 @@ struct HandAxis {
   double r0, r1;
 };
 
+// std::lround for a finite |v| < 2^31, without the library call: v - trunc(v)
+// is exact there.
+int RoundHalfAway(double v) {
+  int i = static_cast<int>(v);
+  const double f = v - static_cast<double>(i);
+  if (f >= 0.5) {
+    ++i;
+  } else if (f <= -0.5) {
+    --i;
+  }
+  return i;
+}
+
 HandAxis AxisOf(const Model& model, const Kinematics& kin, Side side) {
   const ArmDims& arm = model.arms[static_cast<int>(side)];
   const Eigen::Isometry3d& world_from_hand =
@@ -128,10 +141,8 @@ double ColourCost(const Model& model, const Kinematics& kin,
   int inside = 0;
   for (int i = 0; i < n; ++i) {
     if (!in_image[i]) continue;
-    const int x =
-        std::clamp(static_cast<int>(std::lround(uv[i].x())), 0, bins.cols - 1);
-    const int y =
-        std::clamp(static_cast<int>(std::lround(uv[i].y())), 0, bins.rows - 1);
+    const int x = std::clamp(RoundHalfAway(uv[i].x()), 0, bins.cols - 1);
+    const int y = std::clamp(RoundHalfAway(uv[i].y()), 0, bins.rows - 1);
     const unsigned char* px = bins.ptr<unsigned char>(y) + 3 * x;
     for (int c = 0; c < 3; ++c) hist.h[c][px[c]] += 1.0;
     ++inside;

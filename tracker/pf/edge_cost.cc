@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "tracker/model/error.h"
 
@@ -29,10 +30,56 @@ void EdgeCostOptions::Check(const std::string& source) const {
   }
 }
 
+int OutlineNormalDegreesReference(const Eigen::Vector2d& d) {
+  double deg = std::atan2(d.x(), -d.y()) * (180.0 / std::numbers::pi);
+  if (deg < 0.0) deg += 180.0;
+  return static_cast<int>(deg + 0.5) % 180;
+}
+
+int OutlineNormalDegrees(const Eigen::Vector2d& d) {
+  // The angle of (x, y) = (-d.y, d.x) modulo 180 deg: turn it into the half
+  // plane x >= 0, then reduce to |ratio| <= 1.
+  double x = -d.y();
+  double y = d.x();
+  if (x < 0.0 || (x == 0.0 && y < 0.0)) {
+    x = -x;
+    y = -y;
+  }
+  const double ax = x, ay = std::abs(y);
+  const bool steep = ay > ax;
+  const double z = steep ? ax / ay : ay / ax;
+  // atan on [0, 1] by Abramowitz and Stegun 4.4.47: absolute error below
+  // 1.2e-5 rad (6.6e-4 deg, measured on 1e7 points), well inside the
+  // 0.002 deg guard below.
+  const double z2 = z * z;
+  double a = z * (0.9998660 +
+                  z2 * (-0.3302995 +
+                        z2 * (0.1801410 + z2 * (-0.0851330 + z2 * 0.0208351))));
+  if (steep) a = std::numbers::pi / 2.0 - a;
+  double deg = a * (180.0 / std::numbers::pi);  // [0, 90]
+  if (y < 0.0) deg = 180.0 - deg;               // [90, 180)
+  const double r = deg + 0.5;
+  const double frac = r - std::floor(r);
+  // Near a rounding boundary (or for a zero or non-finite d): the formula.
+  if (!(frac >= 0.002 && frac <= 0.998)) {
+    return OutlineNormalDegreesReference(d);
+  }
+  return static_cast<int>(r) % 180;
+}
+
 bool ClipToImage(Eigen::Vector2d* a, Eigen::Vector2d* b, int width,
                  int height) {
   // Liang-Barsky against [0, w-1] x [0, h-1].
   const Eigen::Vector2d d = *b - *a;
+  const double w1 = width - 1.0, h1 = height - 1.0;
+  if (a->x() >= 0.0 && a->x() <= w1 && a->y() >= 0.0 && a->y() <= h1 &&
+      b->x() >= 0.0 && b->x() <= w1 && b->y() >= 0.0 && b->y() <= h1) {
+    // Both ends inside: t0 = 0 and t1 = 1, with the same arithmetic below.
+    const Eigen::Vector2d a0 = *a;
+    *a = a0 + 0.0 * d;
+    *b = a0 + 1.0 * d;
+    return true;
+  }
   double t0 = 0.0, t1 = 1.0;
   const double lo[2] = {0.0, 0.0};
   const double hi[2] = {width - 1.0, height - 1.0};
@@ -84,12 +131,7 @@ EdgeCostResult EdgeCost(const ProjectedModel& projection,
     double seg_sum = 0.0;
     // The image gradient across this outline piece: its normal, in degrees
     // [0, 180).
-    int normal_deg = 0;
-    if (oriented) {
-      double deg = std::atan2(d.x(), -d.y()) * (180.0 / 3.14159265358979323846);
-      if (deg < 0.0) deg += 180.0;
-      normal_deg = static_cast<int>(deg + 0.5) % 180;
-    }
+    const int normal_deg = oriented ? OutlineNormalDegrees(d) : 0;
     for (int j = 0; j < n; ++j) {
       const Eigen::Vector2d q = a + ((j + 0.5) / n) * d;
       const int x = static_cast<int>(q.x() + 0.5);

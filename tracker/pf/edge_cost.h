@@ -54,6 +54,15 @@ EdgeCostResult EdgeCost(const ProjectedModel& projection,
                         const std::array<bool, kNumParts>& parts,
                         const EdgeCostOptions& options);
 
+// The direction of the normal of an outline piece with direction `d` (not
+// zero), in whole degrees [0, 180): the nearest integer to
+// atan2(d.x, -d.y) in degrees, taken modulo 180. Computed with a polynomial
+// arctangent, and with std::atan2 where the angle lies within 0.002 deg of a
+// rounding boundary, so the result equals that of the std::atan2 formula
+// exactly (OutlineNormalDegreesReference).
+int OutlineNormalDegrees(const Eigen::Vector2d& d);
+int OutlineNormalDegreesReference(const Eigen::Vector2d& d);
+
 // Clips segment a-b to the image rectangle [0, w-1] x [0, h-1] (pixel
 // centres); false when nothing is left.
 bool ClipToImage(Eigen::Vector2d* a, Eigen::Vector2d* b, int width, int height);

@@ -58,6 +58,9 @@ Likelihood::Likelihood(const Model& model, const Camera& camera,
   edge_parts_[Index(PartId::kHead)] = options_.edges.static_parts;
   static_parts_[Index(PartId::kTorso)] = options_.edges.static_parts;
   static_parts_[Index(PartId::kHead)] = options_.edges.static_parts;
+  for (int p = 0; p < kNumParts; ++p) {
+    if (edge_parts_[p]) output_parts_ |= 1u << p;
+  }
 }
 
 Likelihood::~Likelihood() = default;
@@ -79,7 +82,8 @@ CostTerms Likelihood::Evaluate(const Pose& pose, int worker, bool detail) {
   Worker& w = *workers_[worker];
   CostTerms t;
   ForwardKinematics(model_, pose, &w.kin);
-  w.projector.Project(w.kin, camera_, &w.projection);
+  // Only the sampled parts need their hidden lines removed.
+  w.projector.Project(w.kin, camera_, &w.projection, output_parts_);
   if (detail) {
     t.edge_detail =
         EdgeCost(w.projection, *features_, edge_parts_, options_.edges);

@@ -100,6 +100,8 @@ class Likelihood : public ParticleCost {
   Pose x_def_ = Pose::Zero();
   std::array<std::optional<ColourHistogram>, 2> reference_;
   std::array<bool, kNumParts> edge_parts_{};
+  // edge_parts_ as a bit mask: the parts whose visibility is computed.
+  unsigned output_parts_ = 0;
   std::array<std::array<bool, kNumParts>, 2> arm_parts_{};
   std::array<bool, kNumParts> static_parts_{};
   std::array<bool, kNumDofs> arm_dof_mask_[2];

@@ -564,6 +564,49 @@ TEST(ModelProjection, ReusedProjectorMatchesAFreshOne) {
   }
 }
 
+// Projecting only some parts' visible pieces (the tracker samples the arms
+// only) gives exactly those parts' pieces of the full projection, in the same
+// order, and nothing for the others; the outline stays complete.
+TEST(ModelProjection, OutputPartsSelectExactlyThosePartsPieces) {
+  const Model model;
+  ModelProjector full(model);
+  ModelProjector some(model);
+  ProjectedModel a, b;
+  std::mt19937_64 rng(12);
+  Camera camera = Camera::Default();
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    if (trial % 60 == 59) camera = test::RandomCamera(rng, 1.5, 4.0);
+    const unsigned mask = trial % 4 == 0   ? 0xfcu  // both arms
+                          : trial % 4 == 1 ? 0x1cu  // the right arm
+                          : trial % 4 == 2
+                              ? 0x03u  // torso and head
+                              : static_cast<unsigned>(rng() & 0xffu);
+    const Kinematics kin =
+        ForwardKinematics(model, test::RandomPose(model, rng));
+    full.Project(kin, camera, &a);
+    some.Project(kin, camera, &b, mask);
+    std::vector<ContourSegment> expected;
+    for (const ContourSegment& s : a.visible) {
+      if ((mask >> s.part) & 1u) expected.push_back(s);
+    }
+    ASSERT_EQ(b.visible.size(), expected.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_EQ(b.visible[i].a, expected[i].a) << "trial " << trial;
+      ASSERT_EQ(b.visible[i].b, expected[i].b) << "trial " << trial;
+      ASSERT_EQ(b.visible[i].part, expected[i].part);
+    }
+    compared += static_cast<int>(expected.size());
+    for (int p = 0; p < kNumParts; ++p) {
+      EXPECT_EQ(b.visible_length_px[p],
+                ((mask >> p) & 1u) ? a.visible_length_px[p] : 0.0);
+    }
+    ASSERT_EQ(b.outline.size(), a.outline.size());
+    ASSERT_EQ(b.outline_length_px, a.outline_length_px);
+  }
+  EXPECT_GT(compared, 3000);
+}
+
 TEST(ModelProjection, DefaultViewHasEveryPart) {
   const Model model;
   ModelProjector projector(model);

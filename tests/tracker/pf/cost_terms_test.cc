@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <random>
+#include <vector>
 
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
@@ -276,6 +278,48 @@ TEST(EdgeCost, ClipToImage) {
   EXPECT_DOUBLE_EQ(b.x(), 15.0);
   Eigen::Vector2d c(-10, -1), d(-1, -5);
   EXPECT_FALSE(ClipToImage(&c, &d, 16, 12));
+}
+
+// The polynomial normal direction must give the std::atan2 formula's degree
+// for every direction: random ones of all lengths, the axes and diagonals,
+// and directions just either side of every rounding boundary.
+TEST(EdgeCost, OutlineNormalDegreesEqualsTheAtan2Formula) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi,
+                                               std::numbers::pi);
+  std::uniform_real_distribution<double> log_len(-6.0, 4.0);
+  std::vector<Eigen::Vector2d> dirs;
+  for (int i = 0; i < 1000000; ++i) {
+    const double t = angle(rng);
+    const double len = std::pow(10.0, log_len(rng));
+    dirs.emplace_back(len * std::cos(t), len * std::sin(t));
+  }
+  for (int k = -360; k <= 360; ++k) {
+    for (const double off : {-1e-12, -1e-9, -1e-6, -1e-4, -1e-3, -2e-3, -3e-3,
+                             0.0, 1e-12, 1e-9, 1e-6, 1e-4, 1e-3, 2e-3, 3e-3}) {
+      // atan2(d.x, -d.y) = (k + 0.5 + off) deg
+      const double t = (k * 0.5 + off) * kDeg;
+      dirs.emplace_back(std::sin(t), -std::cos(t));
+      dirs.emplace_back(37.0 * std::sin(t), -37.0 * std::cos(t));
+    }
+  }
+  for (const double x : {-1.0, -0.0, 0.0, 1.0}) {
+    for (const double y : {-1.0, -0.0, 0.0, 1.0}) {
+      if (x != 0.0 || y != 0.0) dirs.emplace_back(x, y);
+    }
+  }
+  int mismatches = 0;
+  for (const Eigen::Vector2d& d : dirs) {
+    const int got = OutlineNormalDegrees(d);
+    const int want = OutlineNormalDegreesReference(d);
+    if (got != want && ++mismatches <= 5) {
+      ADD_FAILURE() << "d = (" << d.x() << ", " << d.y() << "): " << got
+                    << " instead of " << want;
+    }
+    ASSERT_GE(got, 0);
+    ASSERT_LT(got, 180);
+  }
+  EXPECT_EQ(mismatches, 0);
 }
 
 TEST(Colour, BhattacharyyaOfIdenticalAndDisjointHistograms) {
