@@ -9,9 +9,9 @@ filter:                   # section IV, eq. (11)
   estimate: mean          # mean (circular weighted mean) | map
   ar_damping: 0.5         # a in x_{k+1} = x_k + a (x_k - x_{k-1}) + w
   process_noise_deg:      # standard deviation of w per DOF, degrees
-    default: 3.0
-    r_elbow_flex: 4.0
-    l_elbow_flex: 4.0
+    default: 2.4
+    r_elbow_flex: 3.2
+    l_elbow_flex: 3.2
   estimate_fraction: 0.0  # beyond-paper: share of particles drawn around the last estimate
   estimate_noise_scale: 1.0
   wide_fraction: 0.0      # beyond-paper: share of particles with wider process noise

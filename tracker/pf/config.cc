@@ -13,7 +13,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Per-DOF process noise, degrees: shoulders rotate less per frame than the
 // elbow bends, and the axial rotation is the least observable.
-constexpr std::array<double, kDofsPerArm> kNoiseDeg = {3.0, 3.0, 3.0, 4.0};
+constexpr std::array<double, kDofsPerArm> kNoiseDeg = {2.4, 2.4, 2.4, 3.2};
 
 const char* MotionName(MotionMode m) {
   switch (m) {
