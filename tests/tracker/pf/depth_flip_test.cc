@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tracker/model/kinematics.h"
@@ -133,30 +135,48 @@ TEST(DepthFlip, FlipsKeepTheImageAndTheLengthsButChangeTheDepth) {
   EXPECT_GT(upper_arm_flips, 10);
 }
 
-// A cost that only the forearm-flipped pose of the right arm satisfies.
-class FlippedTargetCost : public ParticleCost {
+// A cost whose minima (zero) are the given poses: the nearest counts.
+class MinimaCost : public ParticleCost {
  public:
-  explicit FlippedTargetCost(const Pose& target) : target_(target) {}
+  explicit MinimaCost(std::vector<Pose> minima) : minima_(std::move(minima)) {}
   double Cost(const Pose& pose, int) override {
-    return (pose - target_).squaredNorm() / (0.05 * 0.05);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Pose& m : minima_)
+      best = std::min(best, (pose - m).squaredNorm());
+    return best / (0.05 * 0.05);
   }
 
  private:
-  Pose target_;
+  std::vector<Pose> minima_;
+};
+
+// The right arm alone free, the bent-arms start pose, and the same pose with
+// the right arm replaced by its first depth flip.
+struct RightArmFlip {
+  Model model;
+  Pose start = BentArms();
+  Pose flipped;
+  RightArmFlip() {
+    for (int d = FirstDof(Side::kLeft); d < kNumDofs; ++d) {
+      model.fixed[d] = true;
+    }
+    const ArmFlips flips = DepthFlips(model, start, Side::kRight, kCamera);
+    EXPECT_GE(flips.count, 1);
+    flipped = start;
+    if (flips.count >= 1) flipped.segment<kDofsPerArm>(0) = flips.angles[0];
+  }
 };
 
 TEST(DepthFlip, FilterWithFlipsReachesTheOtherMode) {
-  Model model;
-  for (int d = FirstDof(Side::kLeft); d < kNumDofs; ++d) model.fixed[d] = true;
-  const Pose start = BentArms();
-  const ArmFlips flips = DepthFlips(model, start, Side::kRight, kCamera);
-  ASSERT_GE(flips.count, 1);
-  Pose target = start;
-  target.segment<kDofsPerArm>(0) = flips.angles[0];
+  const RightArmFlip setup;
+  const Model& model = setup.model;
+  const Pose& start = setup.start;
+  const Pose& target = setup.flipped;
+  ASSERT_NE(target, start);
   // Far from the start in joint space: local diffusion alone cannot get
   // there in a few frames.
   ASSERT_GT((target - start).norm(), 30 * kDeg);
-  FlippedTargetCost cost(target);
+  MinimaCost cost({target});
   ThreadPool pool(1);
   for (double fraction : {0.0, 0.1}) {
     ParticleFilterOptions o;
@@ -176,19 +196,6 @@ TEST(DepthFlip, FilterWithFlipsReachesTheOtherMode) {
   }
 }
 
-// Cost with two equal minima: the start pose and its right forearm flip.
-class TwoModeCost : public ParticleCost {
- public:
-  TwoModeCost(const Pose& a, const Pose& b) : a_(a), b_(b) {}
-  double Cost(const Pose& pose, int) override {
-    const double s = 0.05 * 0.05;
-    return std::min((pose - a_).squaredNorm(), (pose - b_).squaredNorm()) / s;
-  }
-
- private:
-  Pose a_, b_;
-};
-
 // Share of the particles nearer to `b` than to `a`.
 double ShareNear(const ParticleFilter& f, const Pose& a, const Pose& b) {
   int n = 0;
@@ -199,14 +206,13 @@ double ShareNear(const ParticleFilter& f, const Pose& a, const Pose& b) {
 }
 
 TEST(DepthFlip, WeightCorrectionKeepsAFlipFromWinningOnATie) {
-  Model model;
-  for (int d = FirstDof(Side::kLeft); d < kNumDofs; ++d) model.fixed[d] = true;
-  const Pose start = BentArms();
-  const ArmFlips flips = DepthFlips(model, start, Side::kRight, kCamera);
-  ASSERT_GE(flips.count, 1);
-  Pose other = start;
-  other.segment<kDofsPerArm>(0) = flips.angles[0];
-  TwoModeCost cost(start, other);
+  const RightArmFlip setup;
+  const Model& model = setup.model;
+  const Pose& start = setup.start;
+  const Pose& other = setup.flipped;
+  ASSERT_NE(other, start);
+  // Two equal minima: the start pose and its right forearm flip.
+  MinimaCost cost({start, other});
   ThreadPool pool(2);
   std::array<double, 2> share{};
   for (int run = 0; run < 2; ++run) {
@@ -246,7 +252,7 @@ TEST(DepthFlip, SameSeedSameResultWhateverTheThreadCount) {
     ASSERT_GE(flips.count, 1);
     Pose other = BentArms();
     other.segment<kDofsPerArm>(FirstDof(Side::kLeft)) = flips.angles[0];
-    TwoModeCost cost(BentArms(), other);
+    MinimaCost cost({BentArms(), other});
     for (int k = 1; k < 10; ++k) {
       f.Step(k, &cost);
       runs[r].push_back(f.estimate());
