@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "tracker/model/error.h"
 #include "tracker/model/internal/conic.h"
@@ -398,13 +399,14 @@ ModelProjector::ModelProjector(const Model& model, ProjectionOptions options)
   options_.Check();
   for (int p = 0; p < kNumParts; ++p) quadrics_[p] = QuadricInPart(shapes_[p]);
   pieces_.reserve(kNumParts * (2 + 2 * options_.ellipse_segments));
-  for (PartCache& c : cache_)
-    c.pieces.reserve(2 + 2 * options_.ellipse_segments);
+  last_pieces_.reserve(pieces_.capacity());
 }
 
 void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
                              ProjectedModel* out, unsigned output_parts) {
   out->Clear();
+  // The last call's pieces stay readable for the parts that did not move.
+  std::swap(pieces_, last_pieces_);
   pieces_.clear();
   closed_form_fallbacks_ = 0;
   const bool same_k = camera.K == cached_k_;
@@ -419,7 +421,11 @@ void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
     if (cache.valid && same_k &&
         camera_from_part.matrix() == cache.camera_from_part.matrix()) {
       // solids_[p] and kinds_[p] still hold this part's last results.
-      pieces_.insert(pieces_.end(), cache.pieces.begin(), cache.pieces.end());
+      const std::size_t first = pieces_.size();
+      pieces_.insert(pieces_.end(), last_pieces_.begin() + cache.begin,
+                     last_pieces_.begin() + cache.end);
+      cache.begin = first;
+      cache.end = pieces_.size();
       closed_form_fallbacks_ += cache.fallback ? 1 : 0;
       continue;
     }
@@ -433,7 +439,8 @@ void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
     cache.valid = true;
     cache.camera_from_part = camera_from_part;
     cache.fallback = fallback;
-    cache.pieces.assign(pieces_.begin() + first, pieces_.end());
+    cache.begin = first;
+    cache.end = pieces_.size();
   }
   for (const OutlinePiece& s : pieces_) {
     out->outline.push_back({s.a, s.b, s.part});

@@ -149,13 +149,16 @@ class ModelProjector {
   std::array<OutlineKind, kNumParts> kinds_{};
   int closed_form_fallbacks_ = 0;
   std::vector<OutlinePiece> pieces_;
+  std::vector<OutlinePiece> last_pieces_;  // pieces_ of the previous call
   // The last projection of each part, reused while the part's pose in the
-  // camera frame and K are bit-identical.
+  // camera frame and K are bit-identical: its pieces are
+  // pieces_[begin, end) (last_pieces_ once the next call has begun).
   struct PartCache {
     bool valid = false;
     Eigen::Isometry3d camera_from_part = Eigen::Isometry3d::Identity();
     bool fallback = false;
-    std::vector<OutlinePiece> pieces;
+    std::size_t begin = 0;
+    std::size_t end = 0;
   };
   std::array<PartCache, kNumParts> cache_;
   Eigen::Matrix3d cached_k_ = Eigen::Matrix3d::Zero();
