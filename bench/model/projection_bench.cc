@@ -83,6 +83,15 @@ void BM_ProjectFullModel_NoHiddenLines(benchmark::State& state) {
 }
 BENCHMARK(BM_ProjectFullModel_NoHiddenLines);
 
+// The paper's outline: the two contour generators of each cone (and the
+// head's ellipse), without the cap arcs the tracker samples.
+void BM_ProjectFullModel_NoCapArcs(benchmark::State& state) {
+  ProjectionOptions o;
+  o.cap_arcs = false;
+  RunProject(state, o);
+}
+BENCHMARK(BM_ProjectFullModel_NoCapArcs);
+
 void BM_ProjectFullModel_EllipseSegments(benchmark::State& state) {
   ProjectionOptions o;
   o.ellipse_segments = static_cast<int>(state.range(0));

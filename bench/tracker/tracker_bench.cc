@@ -1,7 +1,8 @@
 // Benchmarks of the tracker's hot paths at 640x480 on frames drawn by the
 // tests' scene renderer:
 //   BM_ParticleCost      one particle: FK + projection + hidden lines + edge
-//                        sampling + colour + priors, one core;
+//                        sampling + colour + priors, one core (_NoCapArcs:
+//                        the outline without the cap arcs);
 //   BM_Features          the per-frame image features;
 //   BM_FilterStep/T      one filter step of 500 particles (prediction,
 //                        weighting on T threads, resampling), features
@@ -54,13 +55,14 @@ void SetReferences(const Fixture& f, const ImageFeatures& features,
   }
 }
 
-void BM_ParticleCost(benchmark::State& state) {
+void RunParticleCost(benchmark::State& state,
+                     const LikelihoodOptions& options) {
   const Fixture& f = Get();
   FeatureExtractor fx(f.config.features);
   ImageFeatures features;
   fx.Compute(f.frames[0], &features, nullptr);
   fx.Compute(f.frames[1], &features, nullptr);
-  Likelihood lik(f.model, f.camera, f.config.likelihood, 1);
+  Likelihood lik(f.model, f.camera, options, 1);
   SetReferences(f, features, &lik);
   lik.SetFrame(&features, f.model.rest_pose);
   std::vector<Pose> poses(500);
@@ -80,7 +82,20 @@ void BM_ParticleCost(benchmark::State& state) {
     benchmark::DoNotOptimize(shared);
   }
 }
+
+void BM_ParticleCost(benchmark::State& state) {
+  RunParticleCost(state, Get().config.likelihood);
+}
 BENCHMARK(BM_ParticleCost);
+
+// The same with the paper's outline (no cap arcs), for comparison: the
+// tracker needs the arcs (docs/tracker.md).
+void BM_ParticleCost_NoCapArcs(benchmark::State& state) {
+  LikelihoodOptions options = Get().config.likelihood;
+  options.projection.cap_arcs = false;
+  RunParticleCost(state, options);
+}
+BENCHMARK(BM_ParticleCost_NoCapArcs);
 
 void BM_Features(benchmark::State& state) {
   const Fixture& f = Get();
