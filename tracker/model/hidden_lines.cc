@@ -8,8 +8,11 @@
 namespace qmocap {
 namespace {
 
+// Evaluates all four comparisons (no short circuit): the outcome is
+// data-dependent, so one branch on the combined result mispredicts less than
+// four.
 bool BoxesOverlap(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
-  return p[0] <= q[2] && q[0] <= p[2] && p[1] <= q[3] && q[1] <= p[3];
+  return (p[0] <= q[2]) & (q[0] <= p[2]) & (p[1] <= q[3]) & (q[1] <= p[3]);
 }
 
 }  // namespace
@@ -161,13 +164,26 @@ int ChordCrossings(const PartSolid& solid, const Eigen::Vector3d& a,
   return count;
 }
 
+int HiddenLineRemover::Near(int begin, int end, bool has_box,
+                            const Eigen::Vector4d& box, std::vector<int>* out) {
+  int count = 0;
+  int* dst = out->data();
+  for (int i = begin; i < end; ++i) {
+    dst[count] = i;
+    count += (!has_box || BoxesOverlap(piece_boxes_[i], box)) ? 1 : 0;
+  }
+  return count;
+}
+
 void HiddenLineRemover::FindPartPairs(std::span<const OutlinePiece> outline,
                                       unsigned output_parts) {
   hits_.clear();
-  const auto inside = [](const Eigen::Vector4d& piece,
-                         const Eigen::Vector4d& box) {
-    return BoxesOverlap(piece, box);
-  };
+  const std::size_t n = outline.size();
+  if (near_p_.size() < n) {
+    near_p_.resize(n);
+    near_q_.resize(n);
+    pair_j_.resize(n);
+  }
   for (int p = 0; p < kNumParts; ++p) {
     if (part_begin_[p] == part_begin_[p + 1]) continue;
     for (int q = p + 1; q < kNumParts; ++q) {
@@ -178,21 +194,25 @@ void HiddenLineRemover::FindPartPairs(std::span<const OutlinePiece> outline,
         continue;
       }
       // Only the pieces of each part that reach into the other's box.
-      near_p_.clear();
-      near_q_.clear();
-      for (int i = part_begin_[p]; i < part_begin_[p + 1]; ++i) {
-        if (!has_box_[q] || inside(piece_boxes_[i], boxes_[q]))
-          near_p_.push_back(i);
-      }
-      if (near_p_.empty()) continue;
-      for (int j = part_begin_[q]; j < part_begin_[q + 1]; ++j) {
-        if (!has_box_[p] || inside(piece_boxes_[j], boxes_[p]))
-          near_q_.push_back(j);
-      }
-      for (const int i : near_p_) {
+      // The candidate lists are compacted without branching on the box
+      // tests, whose outcomes do not follow a pattern the branch predictor
+      // could learn.
+      const int np = Near(part_begin_[p], part_begin_[p + 1], has_box_[q],
+                          boxes_[q], &near_p_);
+      if (np == 0) continue;
+      const int nq = Near(part_begin_[q], part_begin_[q + 1], has_box_[p],
+                          boxes_[p], &near_q_);
+      for (int a = 0; a < np; ++a) {
+        const int i = near_p_[a];
         const Eigen::Vector4d& bi = piece_boxes_[i];
-        for (const int j : near_q_) {
-          if (!BoxesOverlap(bi, piece_boxes_[j])) continue;
+        int count = 0;
+        for (int b = 0; b < nq; ++b) {
+          const int j = near_q_[b];
+          pair_j_[count] = j;
+          count += BoxesOverlap(bi, piece_boxes_[j]) ? 1 : 0;
+        }
+        for (int c = 0; c < count; ++c) {
+          const int j = pair_j_[c];
           double ti = 0.0;
           double tj = 0.0;
           if (StrictIntersect(outline[i].a, outline[i].b, outline[j].a,
@@ -336,7 +356,20 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
       }
     }
   }
-  std::sort(cuts_.begin(), cuts_.end());
+  // Cuts grouped by piece (a counting sort) and ordered along each piece;
+  // most pieces have none or one.
+  cut_begin_.assign(n + 1, 0);
+  for (const auto& [piece, t] : cuts_) ++cut_begin_[piece + 1];
+  for (int i = 0; i < n; ++i) cut_begin_[i + 1] += cut_begin_[i];
+  cut_t_.resize(cuts_.size());
+  cut_fill_.assign(cut_begin_.begin(), cut_begin_.end() - 1);
+  for (const auto& [piece, t] : cuts_) cut_t_[cut_fill_[piece]++] = t;
+  for (int i = 0; i < n; ++i) {
+    if (cut_begin_[i + 1] - cut_begin_[i] > 1) {
+      std::sort(cut_t_.begin() + cut_begin_[i],
+                cut_t_.begin() + cut_begin_[i + 1]);
+    }
+  }
 
   // Sub-pieces are gathered into runs (consecutive, continuing, no cut in
   // between); each run is tested once, at the midpoint of its longest
@@ -399,18 +432,16 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
     run_.clear();
   };
 
-  std::size_t next_cut = 0;
   for (int i = 0; i < n; ++i) {
     const OutlinePiece& s = outline[i];
     if (!(s.continues && i > 0 && outline[i - 1].part == s.part)) flush();
     if (!output(s.part)) continue;  // no cuts were kept for it
     double t0 = 0.0;
+    int next_cut = cut_begin_[i];
+    const int last_cut = cut_begin_[i + 1];
     while (true) {
       double t1 = 1.0;
-      if (next_cut < cuts_.size() && cuts_[next_cut].first == i) {
-        t1 = cuts_[next_cut].second;
-        ++next_cut;
-      }
+      if (next_cut < last_cut) t1 = cut_t_[next_cut++];
       if (t0 > 0.0) flush();  // a cut ends the run
       if (t1 > t0) run_.push_back({i, t0, t1, true});
       t0 = t1;

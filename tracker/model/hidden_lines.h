@@ -124,14 +124,22 @@ class HiddenLineRemover {
  private:
   void FindPartPairs(std::span<const OutlinePiece> outline,
                      unsigned output_parts);
+  // Writes to `out` (sized for every piece) the pieces in [begin, end) whose
+  // boxes overlap `box` (all of them when !has_box); returns how many.
+  int Near(int begin, int end, bool has_box, const Eigen::Vector4d& box,
+           std::vector<int>* out);
 
   std::vector<Eigen::Vector4d> piece_boxes_;  // min x, min y, max x, max y
   std::vector<int> near_p_;
   std::vector<int> near_q_;
+  std::vector<int> pair_j_;
   std::vector<Segment2> segments_;
   std::vector<int> groups_;
   std::vector<StrictIntersection> hits_;
-  std::vector<std::pair<int, double>> cuts_;
+  std::vector<std::pair<int, double>> cuts_;  // (piece, t), unordered
+  std::vector<int> cut_begin_;  // piece i's cuts: cut_t_[begin[i], begin[i+1])
+  std::vector<int> cut_fill_;
+  std::vector<double> cut_t_;
   std::vector<SubPiece> run_;
   SegmentSweep sweep_;
   std::array<int, kNumParts + 1> part_begin_{};

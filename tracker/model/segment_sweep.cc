@@ -9,8 +9,9 @@ double Cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
   return u.x() * v.y() - u.y() * v.x();
 }
 
+// Without short circuits: one branch on the result instead of four.
 bool OppositeSigns(double p, double q) {
-  return (p > 0.0 && q < 0.0) || (p < 0.0 && q > 0.0);
+  return ((p > 0.0) & (q < 0.0)) | ((p < 0.0) & (q > 0.0));
 }
 
 void TestPair(std::span<const Segment2> segments, int i, int j,
