@@ -4,6 +4,7 @@
 // --benchmark_report_aggregates_only=true for medians.
 #include <benchmark/benchmark.h>
 
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -32,19 +33,42 @@ std::vector<Kinematics> Poses(const Model& model, int count) {
   return out;
 }
 
-void RunProject(benchmark::State& state, ProjectionOptions options) {
+// The tracker's workload: a cloud of particles around one pose (both arms
+// raised and bent in front of the body), 3 deg of noise per DOF.
+std::vector<Kinematics> Cloud(const Model& model, int count) {
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> noise(0.0, 3.0 * std::numbers::pi / 180.0);
+  const Pose centre =
+      (Pose() << 0.6, 0.3, 0.1, 0.9, 0.4, 0.5, -0.1, 1.1).finished();
+  std::vector<Kinematics> out;
+  for (int i = 0; i < count; ++i) {
+    Pose pose = centre;
+    for (int d = 0; d < kNumDofs; ++d) pose[d] += noise(rng);
+    out.push_back(ForwardKinematics(model, model.Clamp(pose)));
+  }
+  return out;
+}
+
+void RunProject(benchmark::State& state, ProjectionOptions options,
+                bool cloud = false) {
   const Model model;
   const Camera camera = Camera::Default();
-  const std::vector<Kinematics> poses = Poses(model, 64);
+  const std::vector<Kinematics> poses =
+      cloud ? Cloud(model, 500) : Poses(model, 64);
+  // Like the tracker, the cloud asks for the arms' visible pieces only.
+  unsigned parts = HiddenLineRemover::kAllParts;
+  if (cloud) {
+    parts &= ~((1u << Index(PartId::kTorso)) | (1u << Index(PartId::kHead)));
+  }
   ModelProjector projector(model, options);
   ProjectedModel out;
-  for (const Kinematics& k : poses) projector.Project(k, camera, &out);
+  for (const Kinematics& k : poses) projector.Project(k, camera, &out, parts);
   std::size_t i = 0;
   double segments = 0.0;
   double visible = 0.0;
   double crossings = 0.0;
   for (auto _ : state) {
-    projector.Project(poses[i], camera, &out);
+    projector.Project(poses[i], camera, &out, parts);
     segments += static_cast<double>(out.outline.size());
     visible += static_cast<double>(out.visible.size());
     crossings += static_cast<double>(projector.last_intersections().size());
@@ -61,6 +85,13 @@ void BM_ProjectFullModel(benchmark::State& state) {
   RunProject(state, ProjectionOptions{});
 }
 BENCHMARK(BM_ProjectFullModel);
+
+// Poses near each other, as in one frame of the tracker: the branches of the
+// hidden-line tests are far more predictable than over random poses.
+void BM_ProjectFullModel_Cloud(benchmark::State& state) {
+  RunProject(state, ProjectionOptions{}, /*cloud=*/true);
+}
+BENCHMARK(BM_ProjectFullModel_Cloud);
 
 void BM_ProjectFullModel_Sweep(benchmark::State& state) {
   ProjectionOptions o;
