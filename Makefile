@@ -35,7 +35,7 @@ demo: build
 	@$(BUILD)/bin/qmocap-bench scenes/suite --scene two_arms_mild_clutter -o demo-out --force
 
 bench: build
-	@for b in $(BUILD)/bin/*_bench; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
+	@for b in $(BUILD)/bin/bench_model $(BUILD)/bin/*_bench; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
 format:
 	@git ls-files '*.h' '*.cc' | xargs clang-format -i
