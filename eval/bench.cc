@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -192,8 +193,16 @@ SceneResult RunScene(const SceneEntry& scene, const Context& ctx) {
     if (ctx.particles) {
       argv.insert(argv.end(), {"--particles", std::to_string(*ctx.particles)});
     }
-    if (o.threads)
+    if (o.threads) {
       argv.insert(argv.end(), {"--threads", std::to_string(*o.threads)});
+    } else if (o.jobs > 1) {
+      // The tracker takes every hardware thread by default; scenes run side
+      // by side share them.
+      const int hardware =
+          static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      argv.insert(argv.end(), {"--threads",
+                               std::to_string(std::max(1, hardware / o.jobs))});
+    }
     WriteFileAtomic(track_log, "$ " + ShellQuote(argv) + "\n");
     start = std::chrono::steady_clock::now();
     const ProcessResult p = RunProcess(argv, track_log, track_log);

@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tracker/model/error.h"
@@ -46,7 +47,8 @@ struct Flags {
   std::string init;
   int particles = 0;
   bool particles_given = false;
-  int threads = 1;
+  int threads = 0;  // 0: not given, use every hardware thread
+  bool threads_given = false;
   std::uint64_t seed = 0;
   bool seed_given = false;
   int frames = 0;  // 0: all
@@ -186,10 +188,16 @@ int Run(const Flags& f) {
     }
     config.filter.particles = f.particles;
   }
-  if (f.threads <= 0) {
+  if (f.threads_given && f.threads <= 0) {
     throw InputError("", "--threads",
                      "must be > 0, got " + std::to_string(f.threads));
   }
+  // The output does not depend on the thread count, so by default use them
+  // all.
+  const int threads =
+      f.threads_given
+          ? f.threads
+          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (f.frames < 0) throw InputError("", "--frames", "must be >= 0");
   if (f.seed_given) config.filter.seed = f.seed;
   config.Check(f.config.empty() ? "tracker config" : f.config);
@@ -218,7 +226,7 @@ int Run(const Flags& f) {
   StagedDir staged(f.out, f.force);
   TrackRunOptions options;
   options.config = config;
-  options.threads = f.threads;
+  options.threads = threads;
   options.quiet = f.quiet;
   options.skip_bad_frames = f.skip_bad_frames;
   if (f.overlay) options.overlay_dir = staged.path();
@@ -242,7 +250,7 @@ int Run(const Flags& f) {
         "%dx%d), %d particles, %d threads\n",
         summary.frames.size(), setup.camera.width, setup.camera.height,
         summary.processing_width, summary.processing_height,
-        config.filter.particles, f.threads);
+        config.filter.particles, threads);
     std::printf("  %.1f frames/s compute, median %.2f ms/frame\n", summary.fps,
                 summary.ms_per_frame_median);
     std::printf(
@@ -271,7 +279,10 @@ int main(int argc, char** argv) {
   app.add_option("--config", f.config, "tracker.yaml (docs/tracker.md)");
   auto* particles = app.add_option("--particles", f.particles,
                                    "number of particles (default 500)");
-  app.add_option("--threads", f.threads, "worker threads (default 1)");
+  auto* threads = app.add_option(
+      "--threads", f.threads,
+      "worker threads (default: every hardware thread); the output does not "
+      "depend on it");
   auto* seed = app.add_option("--seed", f.seed, "random seed (default 1)");
   app.add_option("--camera", f.camera,
                  "camera.yaml for a video or image folder");
@@ -298,6 +309,7 @@ int main(int argc, char** argv) {
   }
   f.seed_given = seed->count() > 0;
   f.particles_given = particles->count() > 0;
+  f.threads_given = threads->count() > 0;
   cv::setNumThreads(1);
   try {
     return Run(f);

@@ -6,6 +6,7 @@
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "tests/tracker/pf/test_scene.h"
 #include "tracker/model/error.h"
@@ -249,6 +251,20 @@ TEST_F(TrackCommand, WritesEstimateAndRunJson) {
   EXPECT_EQ(
       RunTrack(Seq().string() + " -o " + out.string() + kFlags + " --force"),
       0);
+}
+
+TEST_F(TrackCommand, ThreadsDefaultToEveryHardwareThreadSameOutput) {
+  const fs::path one = Dir() / "out_threads_1";
+  const fs::path all = Dir() / "out_threads_default";
+  const std::string flags = " --particles 40 --seed 3 --quiet";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + one.string() + flags + " --threads 1"),
+      0);
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + all.string() + flags), 0);
+  const auto j = nlohmann::json::parse(ReadText(all / "run.json"));
+  EXPECT_EQ(j["threads"], static_cast<int>(std::max(
+                              1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(ReadText(all / "estimate.csv"), ReadText(one / "estimate.csv"));
 }
 
 TEST_F(TrackCommand, MonocularOnlyFrameZeroOfTheGroundTruthIsRead) {
