@@ -20,6 +20,7 @@
 #include "tracker/model/error.h"
 #include "tracker/model/output.h"
 #include "tracker/model/progress.h"
+#include "tracker/model/threads.h"
 #include "tracker/model/version.h"
 
 namespace qmocap::eval {
@@ -198,10 +199,9 @@ SceneResult RunScene(const SceneEntry& scene, const Context& ctx) {
     } else if (o.jobs > 1) {
       // The tracker takes every hardware thread by default; scenes run side
       // by side share them.
-      const int hardware =
-          static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      argv.insert(argv.end(), {"--threads",
-                               std::to_string(std::max(1, hardware / o.jobs))});
+      argv.insert(argv.end(),
+                  {"--threads",
+                   std::to_string(std::max(1, HardwareThreads() / o.jobs))});
     }
     WriteFileAtomic(track_log, "$ " + ShellQuote(argv) + "\n");
     start = std::chrono::steady_clock::now();

@@ -21,6 +21,7 @@
 #include "tracker/model/pose_csv.h"
 #include "tracker/model/progress.h"
 #include "tracker/model/sequence.h"
+#include "tracker/model/threads.h"
 #include "tracker/model/version.h"
 
 namespace qmocap::synth {
@@ -344,10 +345,7 @@ SynthSummary RunSynth(const SynthOptions& options) {
   png.compression_level = options.png_compression;
   const Effects effects = scene.effects;
   const std::uint64_t seed = scene.seed;
-  const int threads =
-      options.threads > 0
-          ? options.threads
-          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = options.threads > 0 ? options.threads : HardwareThreads();
   WriterPool pool(threads, [&](SynthFrame& f) {
     if (HasSensorEffects(effects)) {
       ApplySensorEffects(effects, seed, f.index, w, h, &f.image.rgb);

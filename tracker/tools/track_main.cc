@@ -14,7 +14,6 @@
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "tracker/model/error.h"
@@ -23,6 +22,7 @@
 #include "tracker/model/output.h"
 #include "tracker/model/pose_csv.h"
 #include "tracker/model/sequence.h"
+#include "tracker/model/threads.h"
 #include "tracker/model/version.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
@@ -194,10 +194,7 @@ int Run(const Flags& f) {
   }
   // The output does not depend on the thread count, so by default use them
   // all.
-  const int threads =
-      f.threads_given
-          ? f.threads
-          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = f.threads_given ? f.threads : HardwareThreads();
   if (f.frames < 0) throw InputError("", "--frames", "must be >= 0");
   if (f.seed_given) config.filter.seed = f.seed;
   config.Check(f.config.empty() ? "tracker config" : f.config);

@@ -17,12 +17,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
-#include <thread>
 
 #include "tests/tracker/pf/test_scene.h"
 #include "tracker/model/error.h"
 #include "tracker/model/pose_csv.h"
 #include "tracker/model/sequence.h"
+#include "tracker/model/threads.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
 #include "tracker/pf/input.h"
@@ -262,8 +262,7 @@ TEST_F(TrackCommand, ThreadsDefaultToEveryHardwareThreadSameOutput) {
       0);
   ASSERT_EQ(RunTrack(Seq().string() + " -o " + all.string() + flags), 0);
   const auto j = nlohmann::json::parse(ReadText(all / "run.json"));
-  EXPECT_EQ(j["threads"], static_cast<int>(std::max(
-                              1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(j["threads"], HardwareThreads());
   EXPECT_EQ(ReadText(all / "estimate.csv"), ReadText(one / "estimate.csv"));
 }
 
