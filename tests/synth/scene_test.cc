@@ -61,8 +61,9 @@ TEST(SuiteScenes, EveryScenePassesTheStrictParser) {
   EXPECT_GE(count, 8);
 }
 
-// The variants keep the base scene's motion and seed; they differ in camera,
-// light or background only.
+// The variants keep the base scene's motion and seed over the same
+// duration; they differ in camera, frame rate, light, clothing, background,
+// the person's size or camera effects only.
 TEST(VariantScenes, ParseAndKeepTheBaseMotion) {
   const Scene base =
       LoadScene((kSuite / "two_arms_mild_clutter.yaml").string());
@@ -72,14 +73,15 @@ TEST(VariantScenes, ParseAndKeepTheBaseMotion) {
     SCOPED_TRACE(path.string());
     const Scene s = LoadScene(path.string());
     EXPECT_EQ(s.seed, base.seed);
-    EXPECT_EQ(s.frames, base.frames);
+    EXPECT_DOUBLE_EQ(s.frames / s.fps, base.frames / base.fps);
     const MotionSource motion(s, s.frames);
-    for (int f = 0; f < s.frames; f += 17) {
-      EXPECT_EQ(motion.At(f / s.fps), base_motion.At(f / base.fps));
+    for (int f = 0; f < base.frames; f += 17) {
+      const double t = f / base.fps;
+      EXPECT_EQ(motion.At(t), base_motion.At(t)) << "t = " << t;
     }
     ++count;
   }
-  EXPECT_GE(count, 6);
+  EXPECT_GE(count, 16);
 }
 
 TEST(SuiteScenes, QuickSubsetNamesExistingScenes) {
