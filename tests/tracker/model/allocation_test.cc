@@ -36,25 +36,29 @@ TEST(ModelProjector, NoHeapAllocationOnceWarm) {
     cameras.push_back(i % 2 == 0 ? Camera::Default()
                                  : test::RandomCamera(rng, 1.0, 4.0));
   }
-  for (IntersectionMethod method :
-       {IntersectionMethod::kPartPairs, IntersectionMethod::kSweep}) {
-    ProjectionOptions options;
-    options.intersections = method;
-    const long at_start = g_allocations.load();
-    ModelProjector projector(model, options);
-    ProjectedModel out;
-    for (std::size_t i = 0; i < kins.size(); ++i) {
-      projector.Project(kins[i], cameras[i], &out);
+  for (const bool cap_arcs : {true, false}) {
+    for (IntersectionMethod method :
+         {IntersectionMethod::kPartPairs, IntersectionMethod::kSweep}) {
+      SCOPED_TRACE(cap_arcs ? "cap arcs" : "the paper's outline");
+      ProjectionOptions options;
+      options.cap_arcs = cap_arcs;
+      options.intersections = method;
+      const long at_start = g_allocations.load();
+      ModelProjector projector(model, options);
+      ProjectedModel out;
+      for (std::size_t i = 0; i < kins.size(); ++i) {
+        projector.Project(kins[i], cameras[i], &out);
+      }
+      const long before = g_allocations.load();
+      EXPECT_GT(before, at_start);  // the counter sees the warm-up growing
+      std::size_t pieces = 0;
+      for (std::size_t i = 0; i < kins.size(); ++i) {
+        projector.Project(kins[i], cameras[i], &out);
+        pieces += out.visible.size();
+      }
+      EXPECT_EQ(g_allocations.load() - before, 0);
+      EXPECT_GT(pieces, 1000u);
     }
-    const long before = g_allocations.load();
-    EXPECT_GT(before, at_start);  // the counter sees the warm-up growing
-    std::size_t pieces = 0;
-    for (std::size_t i = 0; i < kins.size(); ++i) {
-      projector.Project(kins[i], cameras[i], &out);
-      pieces += out.visible.size();
-    }
-    EXPECT_EQ(g_allocations.load() - before, 0);
-    EXPECT_GT(pieces, 1000u);
   }
 }
 
