@@ -47,7 +47,7 @@ struct Flags {
   std::string init;
   int particles = 0;
   bool particles_given = false;
-  int threads = 0;  // 0: not given, use every hardware thread
+  int threads = 0;  // read only when threads_given (else every hardware thread)
   bool threads_given = false;
   std::uint64_t seed = 0;
   bool seed_given = false;
