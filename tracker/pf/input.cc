@@ -76,13 +76,16 @@ class FolderFrames : public FrameSource {
 
 class VideoFrames : public FrameSource {
  public:
-  VideoFrames(fs::path file, cv::VideoCapture cap, int count, int w, int h)
+  VideoFrames(fs::path file, cv::VideoCapture cap, int count, double fps, int w,
+              int h)
       : file_(std::move(file)),
         cap_(std::move(cap)),
         count_(count),
+        fps_(fps),
         w_(w),
         h_(h) {}
   int count() const override { return count_; }
+  double fps() const override { return fps_; }
   bool Next(cv::Mat* bgr) override {
     cv::Mat frame;
     if (!cap_.read(frame) || frame.empty()) return false;
@@ -110,7 +113,9 @@ class VideoFrames : public FrameSource {
  private:
   fs::path file_;
   cv::VideoCapture cap_;
-  int count_, w_, h_;
+  int count_;
+  double fps_;
+  int w_, h_;
   int read_ = 0;
 };
 
@@ -191,7 +196,11 @@ std::unique_ptr<FrameSource> OpenVideo(const fs::path& file, int width,
   const double n = cap.get(cv::CAP_PROP_FRAME_COUNT);
   const int count =
       std::isfinite(n) && n >= 1 && n < 1e8 ? static_cast<int>(n) : -1;
-  return std::make_unique<VideoFrames>(file, std::move(cap), count, width,
+  // Containers without a rate report 0 (or garbage); 0 means unknown.
+  const double fps = cap.get(cv::CAP_PROP_FPS);
+  const double rate =
+      std::isfinite(fps) && fps > 0.0 && fps <= 1000.0 ? fps : 0.0;
+  return std::make_unique<VideoFrames>(file, std::move(cap), count, rate, width,
                                        height);
 }
 

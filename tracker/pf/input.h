@@ -37,6 +37,9 @@ class FrameSource {
   virtual bool Next(cv::Mat* bgr) = 0;
   // What the frames are read from, for messages.
   virtual std::string name() const = 0;
+  // Frames per second as the source declares it (a video's container), or 0
+  // when it does not say (image folders, some videos).
+  virtual double fps() const { return 0.0; }
 };
 
 // SEQ_DIR/frames/000000.png ... for `frame_count` frames of size w x h.

@@ -27,6 +27,9 @@ struct TrackSetup {
   Model model;
   Camera camera;
   double fps = 15.0;
+  // Where fps came from: "sequence.yaml", "video" (the container), "--fps"
+  // or "assumed" (the default 15); recorded in run.json.
+  std::string fps_source = "assumed";
   Pose initial = Pose::Zero();
   // Reference rectangles of the hands in frame 0; when neither is given they
   // come from the projection of the initial pose (HandRectFromPose).

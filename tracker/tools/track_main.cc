@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -51,7 +52,9 @@ struct Flags {
   bool threads_given = false;
   std::uint64_t seed = 0;
   bool seed_given = false;
-  int frames = 0;  // 0: all
+  int frames = 0;    // 0: all
+  double fps = 0.0;  // read only when fps_given
+  bool fps_given = false;
   bool overlay = false;
   bool bvh = false;
   bool force = false;
@@ -75,6 +78,7 @@ class LimitedFrames : public FrameSource {
     return inner_->Next(bgr);
   }
   std::string name() const override { return inner_->name(); }
+  double fps() const override { return inner_->fps(); }
 
  private:
   std::unique_ptr<FrameSource> inner_;
@@ -82,12 +86,18 @@ class LimitedFrames : public FrameSource {
   int read_ = 0;
 };
 
-TrackSetup SetupFromSequence(const fs::path& dir) {
+TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
+  if (f.fps_given) {
+    throw InputError(dir.string(), "--fps",
+                     "a sequence folder's frame rate is the fps of its "
+                     "sequence.yaml; --fps is for videos and image folders");
+  }
   const SequenceInfo info = ReadSequenceInfo(dir);
   TrackSetup setup;
   setup.model = info.model;
   setup.camera = info.camera;
   setup.fps = info.fps;
+  setup.fps_source = "sequence.yaml";
   // The manual initialisation of section V, taken from the ground truth:
   // frame 0 of groundtruth.csv and nothing else of it.
   const fs::path gt = dir / "groundtruth.csv";
@@ -123,6 +133,25 @@ TrackSetup SetupFromVideo(const Flags& f) {
         OpenImageFolder(f.input, setup.camera.width, setup.camera.height);
   } else {
     setup.frames = OpenVideo(f.input, setup.camera.width, setup.camera.height);
+  }
+  // The rate only dates the outputs (motion.bvh, overlay.mp4); the filter
+  // works per frame.
+  if (f.fps_given) {
+    setup.fps = f.fps;
+    setup.fps_source = "--fps";
+  } else if (setup.frames->fps() > 0.0) {
+    setup.fps = setup.frames->fps();
+    setup.fps_source = "video";
+  } else {
+    setup.fps = 15.0;
+    setup.fps_source = "assumed";
+    if (!f.quiet) {
+      std::fprintf(stderr,
+                   "qmocap-track: note: %s does not say its frame rate; "
+                   "assuming 15 frames/s for motion.bvh and the overlay "
+                   "(--fps)\n",
+                   f.input.c_str());
+    }
   }
   return setup;
 }
@@ -196,6 +225,10 @@ int Run(const Flags& f) {
   // all.
   const int threads = f.threads_given ? f.threads : HardwareThreads();
   if (f.frames < 0) throw InputError("", "--frames", "must be >= 0");
+  if (f.fps_given &&
+      !(std::isfinite(f.fps) && f.fps > 0.0 && f.fps <= 1000.0)) {
+    throw InputError("", "--fps", "must be in (0, 1000] frames/s");
+  }
   if (f.seed_given) config.filter.seed = f.seed;
   config.Check(f.config.empty() ? "tracker config" : f.config);
 
@@ -206,7 +239,7 @@ int Run(const Flags& f) {
   const bool is_sequence =
       fs::is_regular_file(fs::path(f.input) / "sequence.yaml", ec);
   TrackSetup setup =
-      is_sequence ? SetupFromSequence(f.input) : SetupFromVideo(f);
+      is_sequence ? SetupFromSequence(f.input, f) : SetupFromVideo(f);
   if (f.frames > 0) {
     setup.frames =
         std::make_unique<LimitedFrames>(std::move(setup.frames), f.frames);
@@ -232,8 +265,10 @@ int Run(const Flags& f) {
   TrackSummary summary = Track(&setup, options);
 
   WritePoseCsv((staged.path() / "estimate.csv").string(), summary.estimate);
-  WriteFileAtomic(staged.path() / "run.json",
-                  RunJson(summary, options, f.input).dump(2) + "\n");
+  nlohmann::json run = RunJson(summary, options, f.input);
+  run["input_fps"] = fps;
+  run["input_fps_source"] = setup.fps_source;
+  WriteFileAtomic(staged.path() / "run.json", run.dump(2) + "\n");
   if (f.bvh) {
     WriteFileAtomic(staged.path() / "motion.bvh",
                     MotionToBvh(model, summary.estimate, fps));
@@ -288,6 +323,10 @@ int main(int argc, char** argv) {
   app.add_option("--init", f.init,
                  "init.yaml: first-frame pose and hand rectangle");
   app.add_option("--frames", f.frames, "track at most this many frames");
+  auto* fps = app.add_option(
+      "--fps", f.fps,
+      "frame rate of a video or image folder, for motion.bvh and the overlay "
+      "(default: the video's own, else 15)");
   app.add_flag("--overlay", f.overlay,
                "write overlay.mp4 (or overlay/) of the contours");
   app.add_flag("--bvh", f.bvh, "write motion.bvh");
@@ -307,6 +346,7 @@ int main(int argc, char** argv) {
   f.seed_given = seed->count() > 0;
   f.particles_given = particles->count() > 0;
   f.threads_given = threads->count() > 0;
+  f.fps_given = fps->count() > 0;
   cv::setNumThreads(1);
   try {
     return Run(f);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
 
@@ -399,6 +400,88 @@ TEST_F(TrackCommand, ImageFolderWithCameraAndInit) {
                      " --init " + (Dir() / "init_nan.yaml").string() + kFlags),
             2);
   EXPECT_FALSE(fs::exists(out_bad));
+}
+
+// The "Frame Time:" line of a BVH file, in seconds.
+double BvhFrameTime(const fs::path& bvh) {
+  const std::string text = ReadText(bvh);
+  const std::string key = "Frame Time:";
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return -1.0;
+  return std::stod(text.substr(at + key.size()));
+}
+
+TEST_F(TrackCommand, VideoFileIsTrackedAtItsOwnFrameRate) {
+  // The test sequence's frames as a Motion-JPEG AVI at 30 frames/s (OpenCV's
+  // own encoder, no codec library needed).
+  const fs::path video = Dir() / "clip.avi";
+  {
+    cv::VideoWriter writer(video.string(),
+                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0,
+                           cv::Size(160, 120), true);
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < 6; ++i) {
+      writer.write(cv::imread(
+          (Seq() / "frames" / (std::string("00000") + char('0' + i) + ".png"))
+              .string()));
+    }
+  }
+  std::ofstream(Dir() / "cam3.yaml")
+      << "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], [0, "
+         "0, 1]]\n"
+         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0], up: [0, 1, 0]}\n";
+  std::ofstream(Dir() / "init3.yaml")
+      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 10, r_shoulder_rot: "
+         "0, r_elbow_flex: 20, l_shoulder_flex: 0, l_shoulder_abd: 10, "
+         "l_shoulder_rot: 0, l_elbow_flex: 20}\nhand_rect: {right: [50, 80, 4, "
+         "4]}\n";
+  const std::string flags = " --camera " + (Dir() / "cam3.yaml").string() +
+                            " --init " + (Dir() / "init3.yaml").string() +
+                            kFlags + " --bvh --force";
+  const fs::path out = Dir() / "out_video";
+  ASSERT_EQ(RunTrack(video.string() + " -o " + out.string() + flags), 0);
+  EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).frames.size(), 6u);
+  auto run = nlohmann::json::parse(ReadText(out / "run.json"));
+  EXPECT_DOUBLE_EQ(run["input_fps"].get<double>(), 30.0);
+  EXPECT_EQ(run["input_fps_source"], "video");
+  EXPECT_NEAR(BvhFrameTime(out / "motion.bvh"), 1.0 / 30.0, 1e-6);
+
+  // --fps overrides the container's rate.
+  ASSERT_EQ(
+      RunTrack(video.string() + " -o " + out.string() + flags + " --fps 25"),
+      0);
+  run = nlohmann::json::parse(ReadText(out / "run.json"));
+  EXPECT_DOUBLE_EQ(run["input_fps"].get<double>(), 25.0);
+  EXPECT_EQ(run["input_fps_source"], "--fps");
+  EXPECT_NEAR(BvhFrameTime(out / "motion.bvh"), 0.04, 1e-6);
+
+  // An image folder says no rate: 15 is assumed, and said so.
+  const fs::path folder_out = Dir() / "out_folder_fps";
+  ASSERT_EQ(RunTrack((Seq() / "frames").string() + " -o " +
+                     folder_out.string() + flags),
+            0);
+  run = nlohmann::json::parse(ReadText(folder_out / "run.json"));
+  EXPECT_DOUBLE_EQ(run["input_fps"].get<double>(), 15.0);
+  EXPECT_EQ(run["input_fps_source"], "assumed");
+
+  // A sequence folder's rate is its sequence.yaml's.
+  const fs::path seq_out = Dir() / "out_seq_fps";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + seq_out.string() + kFlags), 0);
+  run = nlohmann::json::parse(ReadText(seq_out / "run.json"));
+  EXPECT_EQ(run["input_fps_source"], "sequence.yaml");
+
+  // Bad rates, and --fps with a sequence folder: exit 2, nothing written.
+  const fs::path bad = Dir() / "out_bad_fps";
+  for (const char* rate : {"0", "-5", "nan", "2000", "fast"}) {
+    EXPECT_EQ(RunTrack(video.string() + " -o " + bad.string() + flags +
+                       " --fps " + rate),
+              2)
+        << rate;
+  }
+  EXPECT_EQ(
+      RunTrack(Seq().string() + " -o " + bad.string() + kFlags + " --fps 30"),
+      2);
+  EXPECT_FALSE(fs::exists(bad));
 }
 
 TEST_F(TrackCommand, OverlayAndBvhAreWritten) {
