@@ -81,7 +81,7 @@ TEST(VariantScenes, ParseAndKeepTheBaseMotion) {
     }
     ++count;
   }
-  EXPECT_GE(count, 16);
+  EXPECT_GE(count, 18);
 }
 
 TEST(SuiteScenes, QuickSubsetNamesExistingScenes) {
