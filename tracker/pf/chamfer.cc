@@ -57,6 +57,43 @@ std::int32_t RowCost(const ChamferMask& mask) {
   return c;
 }
 
+// A path of mask moves cheaper than the cap crosses fewer than
+// (cap - 1) / RowCost + 1 rows; the neighbours a decision compares lie up to
+// two rows further. A pixel with no source within this many rows holds the
+// cap (and no orientation).
+std::int64_t ReachRows(const ChamferMask& mask, std::int32_t cap) {
+  return (static_cast<std::int64_t>(cap) - 1) / RowCost(mask) + 3;
+}
+
+// Rows [c0, c1) of the input that hold a source pixel, as prefix counts, so
+// that rows out of every source's reach are filled instead of computed: in
+// sparse images (the moving edges) most rows are.
+class SourceRows {
+ public:
+  SourceRows(const cv::Mat& src, int src_row0, int c0, int c1,
+             std::int64_t reach, std::vector<int>* prefix)
+      : c0_(c0), c1_(c1), reach_(reach), prefix_(prefix) {
+    prefix->resize(static_cast<std::size_t>(c1 - c0) + 1);
+    (*prefix)[0] = 0;
+    for (int y = c0; y < c1; ++y) {
+      const cv::Mat row = src.row(y - src_row0);
+      (*prefix)[y - c0 + 1] = (*prefix)[y - c0] + (cv::countNonZero(row) > 0);
+    }
+  }
+  // Whether some source lies in rows [y - above, y + below] (clipped).
+  bool Near(int y, bool above, bool below) const {
+    const std::int64_t a = above ? std::max<std::int64_t>(c0_, y - reach_) : y;
+    const std::int64_t b =
+        below ? std::min<std::int64_t>(c1_ - 1, y + reach_) : y;
+    return (*prefix_)[b - c0_ + 1] - (*prefix_)[a - c0_] > 0;
+  }
+
+ private:
+  int c0_, c1_;
+  std::int64_t reach_;
+  const std::vector<int>* prefix_;
+};
+
 // Keeps candidate t when it is strictly smaller.
 inline void Offer(std::int32_t t, std::int32_t* best) {
   *best = t < *best ? t : *best;
@@ -77,11 +114,17 @@ void Run(const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
   for (int r : {0, 1, rows - 2, rows - 1}) {
     std::fill_n(dist + static_cast<std::size_t>(r) * stride, stride, cap);
   }
+  const SourceRows near(src, src_row0, c0, c1, ReachRows(mask, cap),
+                        &buffers->source_rows);
 
   // Forward pass.
   for (int y = c0; y < c1; ++y) {
     std::int32_t* __restrict cur =
         dist + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
+    if (!near.Near(y, true, false)) {
+      std::fill_n(cur - kBorder, stride, cap);
+      continue;
+    }
     const std::int32_t* __restrict u1 = cur - stride;
     const std::int32_t* __restrict u2 = cur - 2 * stride;
     const unsigned char* __restrict s = src.ptr<unsigned char>(y - src_row0);
@@ -108,6 +151,13 @@ void Run(const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
   for (int y = c1 - 1; y >= c0; --y) {
     std::int32_t* __restrict cur =
         dist + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
+    if (!near.Near(y, true, true)) {
+      // The forward pass left the cap here, and nothing below lowers it.
+      if (y >= band.y0 && y < band.y1) {
+        std::fill_n(dt->ptr<float>(y), w, truncate);
+      }
+      continue;
+    }
     const std::int32_t* __restrict d1 = cur + stride;
     const std::int32_t* __restrict d2 = cur + 2 * stride;
     for (int j = 0; j < w; ++j) {
@@ -148,7 +198,8 @@ template <int kSize, typename Key>
 void RunOriented(const cv::Mat& src, int src_row0, int width,
                  const ChamferMask& mask, std::int32_t cap, float truncate,
                  int c0, int c1, ChamferBand band, const cv::Mat& grey,
-                 cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer) {
+                 cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
+                 std::vector<int>* source_rows) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
@@ -161,11 +212,17 @@ void RunOriented(const cv::Mat& src, int src_row0, int width,
   for (int r : {0, 1, rows - 2, rows - 1}) {
     std::fill_n(key + static_cast<std::size_t>(r) * stride, stride, none);
   }
+  const SourceRows near(src, src_row0, c0, c1, ReachRows(mask, cap),
+                        source_rows);
 
   // Forward pass.
   for (int y = c0; y < c1; ++y) {
     Key* __restrict cur =
         key + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
+    if (!near.Near(y, true, false)) {
+      std::fill_n(cur - kBorder, stride, none);
+      continue;
+    }
     const Key* __restrict u1 = cur - stride;
     const Key* __restrict u2 = cur - 2 * stride;
     const unsigned char* __restrict s = src.ptr<unsigned char>(y - src_row0);
@@ -199,6 +256,14 @@ void RunOriented(const cv::Mat& src, int src_row0, int width,
   for (int y = c1 - 1; y >= c0; --y) {
     Key* __restrict cur =
         key + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
+    if (!near.Near(y, true, true)) {
+      if (y >= band.y0 && y < band.y1) {
+        std::fill_n(dt->ptr<float>(y), w, truncate);
+        std::fill_n(orient->ptr<unsigned char>(y), w,
+                    static_cast<unsigned char>(kNoOrientation));
+      }
+      continue;
+    }
     const Key* __restrict d1 = cur + stride;
     const Key* __restrict d2 = cur + 2 * stride;
     for (int j = 0; j < w; ++j) {
@@ -238,13 +303,14 @@ template <typename Key>
 void RunOrientedMask(int size, const cv::Mat& src, int src_row0, int width,
                      const ChamferMask& mask, std::int32_t cap, float truncate,
                      ChamferBand in, ChamferBand band, const cv::Mat& grey,
-                     cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer) {
+                     cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
+                     std::vector<int>* source_rows) {
   if (size == 5) {
     RunOriented<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                   band, grey, dt, orient, buffer);
+                   band, grey, dt, orient, buffer, source_rows);
   } else {
     RunOriented<3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                   band, grey, dt, orient, buffer);
+                   band, grey, dt, orient, buffer, source_rows);
   }
 }
 
@@ -278,11 +344,7 @@ unsigned char GradientOrientation(const cv::Mat& grey, int x, int y) {
 
 ChamferBand ChamferInputRows(const ChamferMask& mask, float truncate,
                              int height, ChamferBand band) {
-  // A path of mask moves cheaper than the cap crosses fewer than
-  // (cap - 1) / RowCost + 1 rows; the neighbours a decision compares lie up to
-  // two rows further.
-  const std::int64_t margin =
-      (static_cast<std::int64_t>(CapOf(truncate)) - 1) / RowCost(mask) + 3;
+  const std::int64_t margin = ReachRows(mask, CapOf(truncate));
   ChamferBand in;
   in.y0 = static_cast<int>(std::max<std::int64_t>(0, band.y0 - margin));
   in.y1 = static_cast<int>(std::min<std::int64_t>(height, band.y1 + margin));
@@ -308,10 +370,12 @@ void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
               orient->cols == width);
     if (cap < kMaxPackedCap) {
       RunOrientedMask(mask.size, src, src_row0, width, mask, cap, truncate, in,
-                      band, *grey, dt, orient, &buffers->dist);
+                      band, *grey, dt, orient, &buffers->dist,
+                      &buffers->source_rows);
     } else {
       RunOrientedMask(mask.size, src, src_row0, width, mask, cap, truncate, in,
-                      band, *grey, dt, orient, &buffers->wide);
+                      band, *grey, dt, orient, &buffers->wide,
+                      &buffers->source_rows);
     }
   } else if (mask.size == 5) {
     Run<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band, dt,

@@ -44,6 +44,7 @@ unsigned char GradientOrientation(const cv::Mat& grey, int x, int y);
 struct ChamferBuffers {
   std::vector<std::int32_t> dist;
   std::vector<std::int64_t> wide;  // orientation keys for large truncations
+  std::vector<int> source_rows;    // prefix counts of rows with a source
 };
 
 struct ChamferBand {

@@ -199,6 +199,75 @@ TEST(Chamfer, BandsGiveTheSameResult) {
   }
 }
 
+// Sources in a few clusters of rows with long empty runs between them, as
+// the moving edges are: the rows out of every source's reach are filled, not
+// computed, and must come out as OpenCV computes them, in any banding.
+TEST(Chamfer, SparseRowsMatchOpenCvInAnyBanding) {
+  cv::RNG rng(11);
+  for (int it = 0; it < 12; ++it) {
+    Case c = RandomCase(&rng, 20 + rng.uniform(0, 100),
+                        60 + rng.uniform(0, 200), 0.0);
+    const int clusters = it % 4;  // 0: no source at all
+    for (int k = 0; k < clusters; ++k) {
+      const int y0 = rng.uniform(0, c.src.rows);
+      const int rows = rng.uniform(1, 4);
+      for (int y = y0; y < std::min(y0 + rows, c.src.rows); ++y) {
+        for (int n = 0; n < 3; ++n) {
+          c.src.at<unsigned char>(y, rng.uniform(0, c.src.cols)) = 255;
+        }
+      }
+    }
+    cv::Mat inv;
+    cv::bitwise_not(c.src, inv);
+    for (float truncate : {20.0f, 3.5f, 9.0f}) {
+      for (int mask : {3, 5}) {
+        cv::Mat ref;
+        cv::distanceTransform(inv, ref, cv::DIST_L2, mask, CV_32F);
+        cv::min(ref, truncate, ref);
+        for (bool orient : {false, true}) {
+          cv::Mat dt1, o1;
+          Dt(c, mask, truncate, orient, 1, &dt1, &o1);
+          if (!orient) {
+            ASSERT_EQ(cv::norm(dt1, ref, cv::NORM_INF), 0.0)
+                << "mask " << mask << " truncate " << truncate;
+          } else if (mask == 5) {
+            // The orientation of the source OpenCV's labelled DT picks.
+            cv::Mat lref, labels;
+            cv::distanceTransform(inv, lref, labels, cv::DIST_L2, 5,
+                                  cv::DIST_LABEL_PIXEL);
+            cv::min(lref, truncate, lref);
+            ASSERT_EQ(cv::norm(dt1, lref, cv::NORM_INF), 0.0) << truncate;
+            std::vector<int> table{kNoOrientation};
+            for (int y = 0; y < c.src.rows; ++y) {
+              for (int x = 0; x < c.src.cols; ++x) {
+                if (c.src.at<unsigned char>(y, x)) {
+                  table.push_back(Orientation(c.grey, x, y));
+                }
+              }
+            }
+            for (int y = 0; y < c.src.rows; ++y) {
+              for (int x = 0; x < c.src.cols; ++x) {
+                const int want = lref.at<float>(y, x) < truncate
+                                     ? table[labels.at<int>(y, x)]
+                                     : kNoOrientation;
+                ASSERT_EQ(o1.at<unsigned char>(y, x), want) << x << "," << y;
+              }
+            }
+          }
+          for (int bands : {2, 5}) {
+            cv::Mat dt, o;
+            Dt(c, mask, truncate, orient, bands, &dt, &o);
+            ASSERT_EQ(cv::norm(dt, dt1, cv::NORM_INF), 0.0) << bands;
+            if (orient) {
+              ASSERT_EQ(cv::norm(o, o1, cv::NORM_INF), 0.0) << bands;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(Chamfer, BandReadsOnlyItsInputRows) {
   cv::RNG rng(9);
   const Case c = RandomCase(&rng, 64, 200, 0.01);
