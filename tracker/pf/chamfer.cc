@@ -80,7 +80,8 @@ class SourceRows {
       (*prefix)[y - c0 + 1] = (*prefix)[y - c0] + (cv::countNonZero(row) > 0);
     }
   }
-  // Whether some source lies in rows [y - above, y + below] (clipped).
+  // Whether some source lies within reach of row y: in rows y - reach .. y
+  // (`above`), y .. y + reach (`below`), or both, clipped to the input.
   bool Near(int y, bool above, bool below) const {
     const std::int64_t a = above ? std::max<std::int64_t>(c0_, y - reach_) : y;
     const std::int64_t b =
