@@ -80,16 +80,19 @@ class SourceRows {
       (*prefix)[y - c0 + 1] = (*prefix)[y - c0] + (cv::countNonZero(row) > 0);
     }
   }
-  // Whether some source lies within reach of row y: in rows y - reach .. y
-  // (`above`), y .. y + reach (`below`), or both, clipped to the input.
-  bool Near(int y, bool above, bool below) const {
-    const std::int64_t a = above ? std::max<std::int64_t>(c0_, y - reach_) : y;
-    const std::int64_t b =
-        below ? std::min<std::int64_t>(c1_ - 1, y + reach_) : y;
+  // Whether a source lies in rows y - reach .. y, which the forward pass
+  // reads, or in rows y - reach .. y + reach, which both passes read.
+  bool AtOrAbove(int y) const { return Any(y - reach_, y); }
+  bool Around(int y) const { return Any(y - reach_, y + reach_); }
+
+ private:
+  // Whether a source lies in rows [a, b], clipped to the input.
+  bool Any(std::int64_t a, std::int64_t b) const {
+    a = std::max<std::int64_t>(c0_, a);
+    b = std::min<std::int64_t>(c1_ - 1, b);
     return (*prefix_)[b - c0_ + 1] - (*prefix_)[a - c0_] > 0;
   }
 
- private:
   int c0_, c1_;
   std::int64_t reach_;
   const std::vector<int>* prefix_;
@@ -122,7 +125,7 @@ void Run(const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
   for (int y = c0; y < c1; ++y) {
     std::int32_t* __restrict cur =
         dist + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
-    if (!near.Near(y, true, false)) {
+    if (!near.AtOrAbove(y)) {
       std::fill_n(cur - kBorder, stride, cap);
       continue;
     }
@@ -152,7 +155,7 @@ void Run(const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
   for (int y = c1 - 1; y >= c0; --y) {
     std::int32_t* __restrict cur =
         dist + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
-    if (!near.Near(y, true, true)) {
+    if (!near.Around(y)) {
       // The forward pass left the cap here, and nothing below lowers it.
       if (y >= band.y0 && y < band.y1) {
         std::fill_n(dt->ptr<float>(y), w, truncate);
@@ -220,7 +223,7 @@ void RunOriented(const cv::Mat& src, int src_row0, int width,
   for (int y = c0; y < c1; ++y) {
     Key* __restrict cur =
         key + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
-    if (!near.Near(y, true, false)) {
+    if (!near.AtOrAbove(y)) {
       std::fill_n(cur - kBorder, stride, none);
       continue;
     }
@@ -257,7 +260,7 @@ void RunOriented(const cv::Mat& src, int src_row0, int width,
   for (int y = c1 - 1; y >= c0; --y) {
     Key* __restrict cur =
         key + static_cast<std::size_t>(y - c0 + kBorder) * stride + kBorder;
-    if (!near.Near(y, true, true)) {
+    if (!near.Around(y)) {
       if (y >= band.y0 && y < band.y1) {
         std::fill_n(dt->ptr<float>(y), w, truncate);
         std::fill_n(orient->ptr<unsigned char>(y), w,

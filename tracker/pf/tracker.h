@@ -23,12 +23,17 @@
 
 namespace qmocap::pf {
 
+// The frame rate taken for an input that does not say its own.
+inline constexpr double kAssumedFps = 15.0;
+
 struct TrackSetup {
   Model model;
   Camera camera;
-  double fps = 15.0;
+  // Frames per second of the input, which dates the outputs (motion.bvh,
+  // the overlay); the filter works per frame.
+  double fps = kAssumedFps;
   // Where fps came from: "sequence.yaml", "video" (the container), "--fps"
-  // or "assumed" (the default 15); recorded in run.json.
+  // or "assumed" (kAssumedFps); recorded in run.json.
   std::string fps_source = "assumed";
   Pose initial = Pose::Zero();
   // Reference rectangles of the hands in frame 0; when neither is given they

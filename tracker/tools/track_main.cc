@@ -134,24 +134,19 @@ TrackSetup SetupFromVideo(const Flags& f) {
   } else {
     setup.frames = OpenVideo(f.input, setup.camera.width, setup.camera.height);
   }
-  // The rate only dates the outputs (motion.bvh, overlay.mp4); the filter
-  // works per frame.
   if (f.fps_given) {
     setup.fps = f.fps;
     setup.fps_source = "--fps";
   } else if (setup.frames->fps() > 0.0) {
     setup.fps = setup.frames->fps();
     setup.fps_source = "video";
-  } else {
-    setup.fps = 15.0;
-    setup.fps_source = "assumed";
-    if (!f.quiet) {
-      std::fprintf(stderr,
-                   "qmocap-track: note: %s does not say its frame rate; "
-                   "assuming 15 frames/s for motion.bvh and the overlay "
-                   "(--fps)\n",
-                   f.input.c_str());
-    }
+  } else if (!f.quiet) {
+    // setup keeps kAssumedFps.
+    std::fprintf(stderr,
+                 "qmocap-track: note: %s does not say its frame rate; "
+                 "assuming %g frames/s for motion.bvh and the overlay "
+                 "(--fps)\n",
+                 f.input.c_str(), kAssumedFps);
   }
   return setup;
 }

@@ -220,6 +220,22 @@ class TrackCommand : public ::testing::Test {
     fs::copy(Seq(), p, fs::copy_options::recursive);
     return p;
   }
+  // Writes cam2.yaml and init2.yaml (the test sequence's camera and a
+  // first-frame pose) and returns the --camera and --init flags that name
+  // them, for a video or image folder.
+  static std::string CameraAndInitFlags() {
+    std::ofstream(Dir() / "cam2.yaml")
+        << "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], "
+           "[0, 0, 1]]\n"
+           "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0], up: [0, 1, 0]}\n";
+    std::ofstream(Dir() / "init2.yaml")
+        << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 10, "
+           "r_shoulder_rot: 0, r_elbow_flex: 20, l_shoulder_flex: 0, "
+           "l_shoulder_abd: 10, l_shoulder_rot: 0, l_elbow_flex: 20}\n"
+           "hand_rect: {right: [50, 80, 4, 4]}\n";
+    return " --camera " + (Dir() / "cam2.yaml").string() + " --init " +
+           (Dir() / "init2.yaml").string();
+  }
   static const std::string kFlags;
   static fs::path* dir_;
 };
@@ -365,18 +381,7 @@ TEST_F(TrackCommand, SkipBadFramesPredictsThroughThem) {
 
 TEST_F(TrackCommand, ImageFolderWithCameraAndInit) {
   const fs::path out = Dir() / "out_folder";
-  const std::string flags = " --camera " + (Dir() / "cam2.yaml").string() +
-                            " --init " + (Dir() / "init2.yaml").string();
-  std::ofstream(Dir() / "cam2.yaml")
-      << "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], [0, "
-         "0, 1]]\n"
-         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0], up: [0, 1, 0]}\n";
-  std::ofstream(Dir() / "init2.yaml")
-      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 10, r_shoulder_rot: "
-         "0, "
-         "r_elbow_flex: 20, l_shoulder_flex: 0, l_shoulder_abd: 10, "
-         "l_shoulder_rot: 0, l_elbow_flex: 20}\nhand_rect: {right: [50, 80, 4, "
-         "4]}\n";
+  const std::string flags = CameraAndInitFlags();
   EXPECT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out.string() +
                      flags + kFlags + " --force"),
             0);
@@ -426,18 +431,7 @@ TEST_F(TrackCommand, VideoFileIsTrackedAtItsOwnFrameRate) {
               .string()));
     }
   }
-  std::ofstream(Dir() / "cam3.yaml")
-      << "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], [0, "
-         "0, 1]]\n"
-         "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0], up: [0, 1, 0]}\n";
-  std::ofstream(Dir() / "init3.yaml")
-      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 10, r_shoulder_rot: "
-         "0, r_elbow_flex: 20, l_shoulder_flex: 0, l_shoulder_abd: 10, "
-         "l_shoulder_rot: 0, l_elbow_flex: 20}\nhand_rect: {right: [50, 80, 4, "
-         "4]}\n";
-  const std::string flags = " --camera " + (Dir() / "cam3.yaml").string() +
-                            " --init " + (Dir() / "init3.yaml").string() +
-                            kFlags + " --bvh --force";
+  const std::string flags = CameraAndInitFlags() + kFlags + " --bvh --force";
   const fs::path out = Dir() / "out_video";
   ASSERT_EQ(RunTrack(video.string() + " -o " + out.string() + flags), 0);
   EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).frames.size(), 6u);
