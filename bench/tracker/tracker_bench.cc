@@ -4,6 +4,9 @@
 //                        sampling + colour + priors, one core (_NoCapArcs:
 //                        the outline without the cap arcs);
 //   BM_Features          the per-frame image features;
+//   BM_ChamferDt/O/I     the DT of all edges of one frame, whole image, one
+//                        core; O: with orientation (the default); I: the
+//                        instruction set (0 baseline, 1 AVX2);
 //   BM_FilterStep/T      one filter step of 500 particles (prediction,
 //                        weighting on T threads, resampling), features
 //                        precomputed;
@@ -14,6 +17,7 @@
 
 #include "tests/tracker/pf/test_scene.h"
 #include "tracker/model/kinematics.h"
+#include "tracker/pf/chamfer.h"
 #include "tracker/pf/colour_cost.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
@@ -109,6 +113,31 @@ void BM_Features(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Features)->Arg(1)->Arg(2)->UseRealTime();
+
+void BM_ChamferDt(benchmark::State& state) {
+  const Fixture& f = Get();
+  const bool orient = state.range(0) != 0;
+  const ChamferIsa isa =
+      state.range(1) != 0 ? ChamferIsa::kAvx2 : ChamferIsa::kBaseline;
+  if (!ChamferIsaAvailable(isa)) {
+    state.SkipWithError("instruction set not available");
+    return;
+  }
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  fx.Compute(f.frames[0], &features, nullptr);
+  const int w = features.width, h = features.height;
+  cv::Mat dt(h, w, CV_32F), orientation(h, w, CV_8U);
+  ChamferBuffers buffers;
+  const ChamferMask mask = ChamferMaskOf(5);
+  for (auto _ : state) {
+    ChamferDt(features.edges, 0, w, h, mask, f.config.features.dt_truncate_px,
+              {0, h}, orient ? &features.grey : nullptr, &dt,
+              orient ? &orientation : nullptr, &buffers, isa);
+    benchmark::DoNotOptimize(dt.data);
+  }
+}
+BENCHMARK(BM_ChamferDt)->ArgsProduct({{0, 1}, {0, 1}});
 
 void BM_FilterStep(benchmark::State& state) {
   const Fixture& f = Get();

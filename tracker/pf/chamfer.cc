@@ -7,6 +7,13 @@
 
 #include "tracker/pf/features.h"
 
+// AVX2 entry points where the compiler can target them per function.
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define QMOCAP_CHAMFER_HAS_AVX2 1
+#else
+#define QMOCAP_CHAMFER_HAS_AVX2 0
+#endif
+
 namespace qmocap::pf {
 namespace {
 
@@ -99,15 +106,19 @@ class SourceRows {
 };
 
 // Keeps candidate t when it is strictly smaller.
-inline void Offer(std::int32_t t, std::int32_t* best) {
+[[gnu::always_inline]] inline void Offer(std::int32_t t, std::int32_t* best) {
   *best = t < *best ? t : *best;
 }
 
-// The DT without orientation.
+// The DT without orientation. The loops' bodies are inlined into one entry
+// point per instruction set (below), so each is compiled for its own.
 template <int kSize>
-void Run(const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
-         std::int32_t cap, float truncate, int c0, int c1, ChamferBand band,
-         cv::Mat* dt, ChamferBuffers* buffers) {
+[[gnu::always_inline]] inline void RunBody(const cv::Mat& src, int src_row0,
+                                           int width, const ChamferMask& mask,
+                                           std::int32_t cap, float truncate,
+                                           int c0, int c1, ChamferBand band,
+                                           cv::Mat* dt,
+                                           ChamferBuffers* buffers) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
@@ -194,16 +205,16 @@ constexpr std::int32_t kMaxPackedCap = (1 << 22);
 
 // Keeps candidate key t when its distance is strictly smaller than best's.
 template <typename Key>
-inline Key OfferKey(Key t, Key best) {
+[[gnu::always_inline]] inline Key OfferKey(Key t, Key best) {
   return t < (best & ~Key{0xFF}) ? t : best;
 }
 
 template <int kSize, typename Key>
-void RunOriented(const cv::Mat& src, int src_row0, int width,
-                 const ChamferMask& mask, std::int32_t cap, float truncate,
-                 int c0, int c1, ChamferBand band, const cv::Mat& grey,
-                 cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
-                 std::vector<int>* source_rows) {
+[[gnu::always_inline]] inline void RunOrientedBody(
+    const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
+    std::int32_t cap, float truncate, int c0, int c1, ChamferBand band,
+    const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
+    std::vector<int>* source_rows) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
@@ -302,19 +313,81 @@ void RunOriented(const cv::Mat& src, int src_row0, int width,
   }
 }
 
-// RunOriented for the mask's size.
-template <typename Key>
-void RunOrientedMask(int size, const cv::Mat& src, int src_row0, int width,
-                     const ChamferMask& mask, std::int32_t cap, float truncate,
-                     ChamferBand in, ChamferBand band, const cv::Mat& grey,
-                     cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
-                     std::vector<int>* source_rows) {
-  if (size == 5) {
-    RunOriented<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                   band, grey, dt, orient, buffer, source_rows);
+// One entry point per template instance and instruction set; the tag picks
+// the set. Only these carry a target attribute: whatever they call without
+// inlining it is the baseline code, so a CPU without AVX2 never reaches an
+// AVX2 instruction unless ChamferDt picked the AVX2 entry points.
+struct BaselineIsa {};
+
+template <int kSize>
+void Run(BaselineIsa, const cv::Mat& src, int src_row0, int width,
+         const ChamferMask& mask, std::int32_t cap, float truncate, int c0,
+         int c1, ChamferBand band, cv::Mat* dt, ChamferBuffers* buffers) {
+  RunBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1, band, dt,
+                 buffers);
+}
+
+template <int kSize, typename Key>
+void RunOriented(BaselineIsa, const cv::Mat& src, int src_row0, int width,
+                 const ChamferMask& mask, std::int32_t cap, float truncate,
+                 int c0, int c1, ChamferBand band, const cv::Mat& grey,
+                 cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
+                 std::vector<int>* source_rows) {
+  RunOrientedBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1,
+                         band, grey, dt, orient, buffer, source_rows);
+}
+
+#if QMOCAP_CHAMFER_HAS_AVX2
+struct Avx2Isa {};
+
+template <int kSize>
+[[gnu::target("avx2")]] void Run(Avx2Isa, const cv::Mat& src, int src_row0,
+                                 int width, const ChamferMask& mask,
+                                 std::int32_t cap, float truncate, int c0,
+                                 int c1, ChamferBand band, cv::Mat* dt,
+                                 ChamferBuffers* buffers) {
+  RunBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1, band, dt,
+                 buffers);
+}
+
+template <int kSize, typename Key>
+[[gnu::target("avx2")]] void RunOriented(
+    Avx2Isa, const cv::Mat& src, int src_row0, int width,
+    const ChamferMask& mask, std::int32_t cap, float truncate, int c0, int c1,
+    ChamferBand band, const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient,
+    std::vector<Key>* buffer, std::vector<int>* source_rows) {
+  RunOrientedBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1,
+                         band, grey, dt, orient, buffer, source_rows);
+}
+#endif
+
+// The DT of ChamferDt (arguments checked) with the instruction set `Isa`.
+template <typename Isa>
+void DtWith(Isa isa, const cv::Mat& src, int src_row0, int width,
+            const ChamferMask& mask, std::int32_t cap, float truncate,
+            ChamferBand in, ChamferBand band, const cv::Mat* grey, cv::Mat* dt,
+            cv::Mat* orient, ChamferBuffers* buffers) {
+  if (grey != nullptr) {
+    std::vector<int>* rows = &buffers->source_rows;
+    if (cap < kMaxPackedCap && mask.size == 5) {
+      RunOriented<5>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
+                     in.y1, band, *grey, dt, orient, &buffers->dist, rows);
+    } else if (cap < kMaxPackedCap) {
+      RunOriented<3>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
+                     in.y1, band, *grey, dt, orient, &buffers->dist, rows);
+    } else if (mask.size == 5) {
+      RunOriented<5>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
+                     in.y1, band, *grey, dt, orient, &buffers->wide, rows);
+    } else {
+      RunOriented<3>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
+                     in.y1, band, *grey, dt, orient, &buffers->wide, rows);
+    }
+  } else if (mask.size == 5) {
+    Run<5>(isa, src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band,
+           dt, buffers);
   } else {
-    RunOriented<3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1,
-                   band, grey, dt, orient, buffer, source_rows);
+    Run<3>(isa, src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band,
+           dt, buffers);
   }
 }
 
@@ -358,7 +431,7 @@ ChamferBand ChamferInputRows(const ChamferMask& mask, float truncate,
 void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
                const ChamferMask& mask, float truncate, ChamferBand band,
                const cv::Mat* grey, cv::Mat* dt, cv::Mat* orient,
-               ChamferBuffers* buffers) {
+               ChamferBuffers* buffers, ChamferIsa isa) {
   CV_Assert(src.type() == CV_8U && src.cols == width);
   CV_Assert(width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide);
   CV_Assert(0 <= band.y0 && band.y0 <= band.y1 && band.y1 <= height);
@@ -372,22 +445,40 @@ void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
               grey->cols == width);
     CV_Assert(orient->type() == CV_8U && orient->rows == height &&
               orient->cols == width);
-    if (cap < kMaxPackedCap) {
-      RunOrientedMask(mask.size, src, src_row0, width, mask, cap, truncate, in,
-                      band, *grey, dt, orient, &buffers->dist,
-                      &buffers->source_rows);
-    } else {
-      RunOrientedMask(mask.size, src, src_row0, width, mask, cap, truncate, in,
-                      band, *grey, dt, orient, &buffers->wide,
-                      &buffers->source_rows);
-    }
-  } else if (mask.size == 5) {
-    Run<5>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band, dt,
-           buffers);
-  } else {
-    Run<3>(src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band, dt,
-           buffers);
   }
+  if (isa == ChamferIsa::kAuto) isa = BestChamferIsa();
+  CV_Assert(ChamferIsaAvailable(isa));
+#if QMOCAP_CHAMFER_HAS_AVX2
+  if (isa == ChamferIsa::kAvx2) {
+    DtWith(Avx2Isa{}, src, src_row0, width, mask, cap, truncate, in, band, grey,
+           dt, orient, buffers);
+    return;
+  }
+#endif
+  DtWith(BaselineIsa{}, src, src_row0, width, mask, cap, truncate, in, band,
+         grey, dt, orient, buffers);
+}
+
+bool ChamferIsaAvailable(ChamferIsa isa) {
+  switch (isa) {
+    case ChamferIsa::kAuto:
+    case ChamferIsa::kBaseline:
+      return true;
+    case ChamferIsa::kAvx2:
+#if QMOCAP_CHAMFER_HAS_AVX2
+      return __builtin_cpu_supports("avx2");
+#else
+      return false;
+#endif
+  }
+  return false;
+}
+
+ChamferIsa BestChamferIsa() {
+  static const ChamferIsa best = ChamferIsaAvailable(ChamferIsa::kAvx2)
+                                     ? ChamferIsa::kAvx2
+                                     : ChamferIsa::kBaseline;
+  return best;
 }
 
 }  // namespace qmocap::pf

@@ -55,17 +55,28 @@ struct ChamferBand {
 ChamferBand ChamferInputRows(const ChamferMask& mask, float truncate,
                              int height, ChamferBand band);
 
+// The instruction set the DT's loops run with. The DT is integer arithmetic,
+// so its output is bit-identical whatever the set; kAuto takes the widest
+// the CPU has (AVX2 where present, on x86).
+enum class ChamferIsa { kAuto, kBaseline, kAvx2 };
+
+// Whether this build and this CPU can run `isa`.
+bool ChamferIsaAvailable(ChamferIsa isa);
+
+// The set kAuto stands for.
+ChamferIsa BestChamferIsa();
+
 // Truncated DT of the non-zero pixels of `src` (CV_8U), for output rows
 // [band.y0, band.y1). `src` holds image rows [src_row0, src_row0 + src.rows),
 // which must include ChamferInputRows(...); `width` x `height` is the image.
 // Writes those rows of `dt` (CV_32F, allocated by the caller) and, when
 // `grey` is not null, of `orient` (CV_8U): the orientation of the nearest
 // source pixel, from `grey` (the full image), or kNoOrientation where the
-// distance is not below `truncate`.
+// distance is not below `truncate`. `isa` must be available.
 void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
                const ChamferMask& mask, float truncate, ChamferBand band,
                const cv::Mat* grey, cv::Mat* dt, cv::Mat* orient,
-               ChamferBuffers* buffers);
+               ChamferBuffers* buffers, ChamferIsa isa = ChamferIsa::kAuto);
 
 }  // namespace qmocap::pf
 

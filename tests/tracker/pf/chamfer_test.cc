@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -49,7 +50,7 @@ int Orientation(const cv::Mat& grey, int x, int y) {
 }
 
 void Dt(const Case& c, int mask, float truncate, bool orient, int bands,
-        cv::Mat* dt, cv::Mat* o) {
+        cv::Mat* dt, cv::Mat* o, ChamferIsa isa = ChamferIsa::kAuto) {
   dt->create(c.src.size(), CV_32F);
   dt->setTo(-1.0f);
   if (orient) {
@@ -62,8 +63,15 @@ void Dt(const Case& c, int mask, float truncate, bool orient, int bands,
                            c.src.rows * (b + 1) / bands};
     ChamferDt(c.src, 0, c.src.cols, c.src.rows, ChamferMaskOf(mask), truncate,
               band, orient ? &c.grey : nullptr, dt, orient ? o : nullptr,
-              &buffers);
+              &buffers, isa);
   }
+}
+
+// The instruction sets this build and CPU can run.
+std::vector<ChamferIsa> AvailableIsas() {
+  std::vector<ChamferIsa> isas{ChamferIsa::kBaseline};
+  if (ChamferIsaAvailable(ChamferIsa::kAvx2)) isas.push_back(ChamferIsa::kAvx2);
+  return isas;
 }
 
 TEST(Chamfer, GradientOrientationMatchesAtan2) {
@@ -144,9 +152,12 @@ TEST(Chamfer, MatchesOpenCvDistanceTransform) {
         cv::Mat ref, dt, o;
         cv::distanceTransform(inv, ref, cv::DIST_L2, mask, CV_32F);
         cv::min(ref, truncate, ref);
-        Dt(c, mask, truncate, false, 1, &dt, &o);
-        ASSERT_EQ(cv::norm(dt, ref, cv::NORM_INF), 0.0)
-            << "mask " << mask << " truncate " << truncate;
+        for (ChamferIsa isa : AvailableIsas()) {
+          Dt(c, mask, truncate, false, 1, &dt, &o, isa);
+          ASSERT_EQ(cv::norm(dt, ref, cv::NORM_INF), 0.0)
+              << "mask " << mask << " truncate " << truncate << " isa "
+              << static_cast<int>(isa);
+        }
       }
       cv::Mat ref, labels, dt, o;
       cv::distanceTransform(inv, ref, labels, cv::DIST_L2, 5,
@@ -160,15 +171,18 @@ TEST(Chamfer, MatchesOpenCvDistanceTransform) {
           }
         }
       }
-      Dt(c, 5, truncate, true, 1, &dt, &o);
-      ASSERT_EQ(cv::norm(dt, ref, cv::NORM_INF), 0.0) << truncate;
-      for (int y = 0; y < c.src.rows; ++y) {
-        for (int x = 0; x < c.src.cols; ++x) {
-          const int want = ref.at<float>(y, x) < truncate
-                               ? table[labels.at<int>(y, x)]
-                               : kNoOrientation;
-          ASSERT_EQ(o.at<unsigned char>(y, x), want)
-              << x << "," << y << " truncate " << truncate;
+      for (ChamferIsa isa : AvailableIsas()) {
+        Dt(c, 5, truncate, true, 1, &dt, &o, isa);
+        ASSERT_EQ(cv::norm(dt, ref, cv::NORM_INF), 0.0) << truncate;
+        for (int y = 0; y < c.src.rows; ++y) {
+          for (int x = 0; x < c.src.cols; ++x) {
+            const int want = ref.at<float>(y, x) < truncate
+                                 ? table[labels.at<int>(y, x)]
+                                 : kNoOrientation;
+            ASSERT_EQ(o.at<unsigned char>(y, x), want)
+                << x << "," << y << " truncate " << truncate << " isa "
+                << static_cast<int>(isa);
+          }
         }
       }
     }
@@ -260,6 +274,41 @@ TEST(Chamfer, SparseRowsMatchOpenCvInAnyBanding) {
             ASSERT_EQ(cv::norm(dt, dt1, cv::NORM_INF), 0.0) << bands;
             if (orient) {
               ASSERT_EQ(cv::norm(o, o1, cv::NORM_INF), 0.0) << bands;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// The AVX2 loops give the baseline's output bit for bit: every mask, with
+// and without orientation, packed and wide keys, widths that leave a partial
+// vector, any banding.
+TEST(Chamfer, InstructionSetsGiveIdenticalResults) {
+  if (!ChamferIsaAvailable(ChamferIsa::kAvx2)) {
+    GTEST_SKIP() << "this CPU or build has no AVX2 loops";
+  }
+  EXPECT_EQ(BestChamferIsa(), ChamferIsa::kAvx2);
+  cv::RNG rng(13);
+  for (int it = 0; it < 12; ++it) {
+    const Case c = RandomCase(&rng, 1 + rng.uniform(0, 90),
+                              1 + rng.uniform(0, 120), rng.uniform(0.0, 0.05));
+    for (float truncate : {20.0f, 1.5f, 300.0f, 70000.0f}) {
+      for (int mask : {3, 5}) {
+        for (bool orient : {false, true}) {
+          for (int bands : {1, 3}) {
+            cv::Mat dt0, o0, dt1, o1;
+            Dt(c, mask, truncate, orient, bands, &dt0, &o0,
+               ChamferIsa::kBaseline);
+            Dt(c, mask, truncate, orient, bands, &dt1, &o1, ChamferIsa::kAvx2);
+            ASSERT_EQ(std::memcmp(dt0.data, dt1.data, dt0.total() * 4), 0)
+                << c.src.cols << "x" << c.src.rows << " mask " << mask
+                << " truncate " << truncate << " orient " << orient;
+            if (orient) {
+              ASSERT_EQ(std::memcmp(o0.data, o1.data, o0.total()), 0)
+                  << c.src.cols << "x" << c.src.rows << " mask " << mask
+                  << " truncate " << truncate;
             }
           }
         }
