@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/core.hpp>
 
 #include "tracker/pf/features.h"
@@ -10,6 +13,7 @@
 // AVX2 entry points where the compiler can target them per function.
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define QMOCAP_CHAMFER_HAS_AVX2 1
+#include <immintrin.h>
 #else
 #define QMOCAP_CHAMFER_HAS_AVX2 0
 #endif
@@ -110,15 +114,156 @@ class SourceRows {
   *best = t < *best ? t : *best;
 }
 
+// dist * scale when dist < cap, else truncate, as a select of bits: the
+// compiler does not vectorise a branch around a float conversion.
+[[gnu::always_inline]] inline float DistanceOrTruncation(std::int32_t dist,
+                                                         std::int32_t cap,
+                                                         float scale,
+                                                         float truncate) {
+  const auto v = std::bit_cast<std::uint32_t>(static_cast<float>(dist) * scale);
+  const auto t = std::bit_cast<std::uint32_t>(truncate);
+  const std::uint32_t below = 0u - static_cast<std::uint32_t>(dist < cap);
+  return std::bit_cast<float>((v & below) | (t & ~below));
+}
+
+// The instruction sets, as tags for overloads and entry points.
+struct BaselineIsa {};
+#if QMOCAP_CHAMFER_HAS_AVX2
+struct Avx2Isa {};
+#endif
+
+// The in-row pass of each sweep: left to right, cur[j] = Best(cur[j - 1] +
+// hv, cur[j]) for j = 0 .. w - 1 (cur[-1] is read); right to left the same
+// with cur[j + 1] (cur[w] is read). Best(t, b) is t when t < (b & keep),
+// else b: keep is ~0 for plain distances and clears the orientation byte of
+// a key, so ties keep cur[j]. Every value the passes see has a distance of
+// at most that of `fill`, the capped value.
+template <typename Key>
+[[gnu::always_inline]] inline void ScanForward(BaselineIsa, Key* cur, int w,
+                                               Key hv, Key keep, Key /*fill*/) {
+  Key left = cur[-1];
+  for (int j = 0; j < w; ++j) {
+    const Key t = left + hv;
+    left = t < (cur[j] & keep) ? t : cur[j];
+    cur[j] = left;
+  }
+}
+
+template <typename Key>
+[[gnu::always_inline]] inline void ScanBackward(BaselineIsa, Key* cur, int w,
+                                                Key hv, Key keep,
+                                                Key /*fill*/) {
+  Key right = cur[w];
+  for (int j = w - 1; j >= 0; --j) {
+    const Key t = right + hv;
+    right = t < (cur[j] & keep) ? t : cur[j];
+    cur[j] = right;
+  }
+}
+
+#if QMOCAP_CHAMFER_HAS_AVX2
+// Wide keys: the scalar scan.
+template <typename Key>
+[[gnu::always_inline]] inline void ScanForward(Avx2Isa, Key* cur, int w, Key hv,
+                                               Key keep, Key fill) {
+  ScanForward(BaselineIsa{}, cur, w, hv, keep, fill);
+}
+
+template <typename Key>
+[[gnu::always_inline]] inline void ScanBackward(Avx2Isa, Key* cur, int w,
+                                                Key hv, Key keep, Key fill) {
+  ScanBackward(BaselineIsa{}, cur, w, hv, keep, fill);
+}
+
+// Best(t, b) lane by lane.
+[[gnu::target("avx2")]] inline __m256i BestOf(__m256i t, __m256i b,
+                                              __m256i keep) {
+  return _mm256_blendv_epi8(b, t,
+                            _mm256_cmpgt_epi32(_mm256_and_si256(b, keep), t));
+}
+
+// 32-bit keys, 8 lanes at a time. Best picks the lowest distance with ties
+// going to the later pixel of the sweep, which is associative, so each
+// vector is scanned in three shift steps (lanes shifted in from outside
+// hold `fill`, whose distance plus a move never wins) and then combined
+// with the last result before it plus the moves in between. The integer
+// sums are exact, so the result is the scalar scan's bit for bit. No sum
+// overflows: values are at most fill < 2^30 plus 8 moves of 2^24 at most.
+[[gnu::target("avx2")]] void ScanForward(Avx2Isa, std::int32_t* cur, int w,
+                                         std::int32_t hv, std::int32_t keep,
+                                         std::int32_t fill) {
+  const __m256i k = _mm256_set1_epi32(keep);
+  const __m256i f = _mm256_set1_epi32(fill);
+  const __m256i h1 = _mm256_set1_epi32(hv);
+  const __m256i h2 = _mm256_set1_epi32(2 * hv);
+  const __m256i h4 = _mm256_set1_epi32(4 * hv);
+  const __m256i up1 = _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6);
+  const __m256i up2 = _mm256_setr_epi32(0, 0, 0, 1, 2, 3, 4, 5);
+  const __m256i up4 = _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 2, 3);
+  const __m256i last = _mm256_set1_epi32(7);
+  // Lane i is i + 1 moves from the pixel before the vector.
+  const __m256i steps =
+      _mm256_mullo_epi32(_mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 8), h1);
+  __m256i carry = _mm256_set1_epi32(cur[-1]);
+  int j = 0;
+  for (; j + 8 <= w; j += 8) {
+    __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cur + j));
+    __m256i t =
+        _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, up1), f, 0x01);
+    v = BestOf(_mm256_add_epi32(t, h1), v, k);
+    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, up2), f, 0x03);
+    v = BestOf(_mm256_add_epi32(t, h2), v, k);
+    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, up4), f, 0x0F);
+    v = BestOf(_mm256_add_epi32(t, h4), v, k);
+    v = BestOf(_mm256_add_epi32(carry, steps), v, k);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(cur + j), v);
+    carry = _mm256_permutevar8x32_epi32(v, last);
+  }
+  ScanForward(BaselineIsa{}, cur + j, w - j, hv, keep, fill);
+}
+
+[[gnu::target("avx2")]] void ScanBackward(Avx2Isa, std::int32_t* cur, int w,
+                                          std::int32_t hv, std::int32_t keep,
+                                          std::int32_t fill) {
+  const __m256i k = _mm256_set1_epi32(keep);
+  const __m256i f = _mm256_set1_epi32(fill);
+  const __m256i h1 = _mm256_set1_epi32(hv);
+  const __m256i h2 = _mm256_set1_epi32(2 * hv);
+  const __m256i h4 = _mm256_set1_epi32(4 * hv);
+  const __m256i down1 = _mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 7);
+  const __m256i down2 = _mm256_setr_epi32(2, 3, 4, 5, 6, 7, 7, 7);
+  const __m256i down4 = _mm256_setr_epi32(4, 5, 6, 7, 7, 7, 7, 7);
+  const __m256i first = _mm256_setzero_si256();
+  // Lane i is 8 - i moves from the pixel after the vector.
+  const __m256i steps =
+      _mm256_mullo_epi32(_mm256_setr_epi32(8, 7, 6, 5, 4, 3, 2, 1), h1);
+  __m256i carry = _mm256_set1_epi32(cur[w]);
+  int j = w;
+  for (; j >= 8; j -= 8) {
+    std::int32_t* p = cur + j - 8;
+    __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    __m256i t =
+        _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, down1), f, 0x80);
+    v = BestOf(_mm256_add_epi32(t, h1), v, k);
+    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, down2), f, 0xC0);
+    v = BestOf(_mm256_add_epi32(t, h2), v, k);
+    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, down4), f, 0xF0);
+    v = BestOf(_mm256_add_epi32(t, h4), v, k);
+    v = BestOf(_mm256_add_epi32(carry, steps), v, k);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);
+    carry = _mm256_permutevar8x32_epi32(v, first);
+  }
+  ScanBackward(BaselineIsa{}, cur, j, hv, keep, fill);
+}
+#endif
+
 // The DT without orientation. The loops' bodies are inlined into one entry
 // point per instruction set (below), so each is compiled for its own.
-template <int kSize>
-[[gnu::always_inline]] inline void RunBody(const cv::Mat& src, int src_row0,
-                                           int width, const ChamferMask& mask,
-                                           std::int32_t cap, float truncate,
-                                           int c0, int c1, ChamferBand band,
-                                           cv::Mat* dt,
-                                           ChamferBuffers* buffers) {
+template <int kSize, typename Isa>
+[[gnu::always_inline]] inline void RunBody(
+    Isa isa, const cv::Mat& src, int src_row0, int width,
+    const ChamferMask& mask, std::int32_t cap, float truncate, int c0, int c1,
+    ChamferBand band, cv::Mat* dt, ChamferBuffers* buffers) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
@@ -158,7 +303,7 @@ template <int kSize>
       cur[j] = s[j] ? 0 : t;
     }
     // Source pixels hold 0, which the left neighbour never beats.
-    for (int j = 0; j < w; ++j) Offer(cur[j - 1] + hv, &cur[j]);
+    ScanForward(isa, cur, w, hv, ~std::int32_t{0}, cap);
   }
 
   // Backward pass.
@@ -188,11 +333,11 @@ template <int kSize>
       if constexpr (kSize == 5) Offer(d1[j - 2] + kn, &t);
       cur[j] = t;
     }
-    for (int j = w - 1; j >= 0; --j) Offer(cur[j + 1] + hv, &cur[j]);
+    ScanBackward(isa, cur, w, hv, ~std::int32_t{0}, cap);
     if (y < band.y0 || y >= band.y1) continue;
     float* __restrict d = dt->ptr<float>(y);
     for (int j = 0; j < w; ++j) {
-      d[j] = cur[j] < cap ? static_cast<float>(cur[j]) * scale : truncate;
+      d[j] = DistanceOrTruncation(cur[j], cap, scale, truncate);
     }
   }
 }
@@ -209,12 +354,12 @@ template <typename Key>
   return t < (best & ~Key{0xFF}) ? t : best;
 }
 
-template <int kSize, typename Key>
+template <int kSize, typename Key, typename Isa>
 [[gnu::always_inline]] inline void RunOrientedBody(
-    const cv::Mat& src, int src_row0, int width, const ChamferMask& mask,
-    std::int32_t cap, float truncate, int c0, int c1, ChamferBand band,
-    const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
-    std::vector<int>* source_rows) {
+    Isa isa, const cv::Mat& src, int src_row0, int width,
+    const ChamferMask& mask, std::int32_t cap, float truncate, int c0, int c1,
+    ChamferBand band, const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient,
+    std::vector<Key>* buffer, std::vector<int>* source_rows) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
@@ -255,15 +400,21 @@ template <int kSize, typename Key>
       if constexpr (kSize == 5) t = OfferKey(u1[j + 2] + kn, t);
       cur[j] = s[j] ? 0 : t;
     }
-    for (int j = 0; j < w; ++j) {
+    // Sources are sparse: skip 8 bytes at a time where there is none.
+    int j = 0;
+    for (; j + 8 <= w; j += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, s + j, sizeof(word));
+      if (word == 0) continue;
+      for (int k = j; k < j + 8; ++k) {
+        if (s[k]) cur[k] = GradientOrientation(grey, k, y);
+      }
+    }
+    for (; j < w; ++j) {
       if (s[j]) cur[j] = GradientOrientation(grey, j, y);
     }
     // Source pixels hold distance 0, which the left neighbour never beats.
-    Key left = cur[-1];
-    for (int j = 0; j < w; ++j) {
-      left = OfferKey(left + hv, cur[j]);
-      cur[j] = left;
-    }
+    ScanForward(isa, cur, w, hv, ~Key{0xFF}, none);
   }
 
   // Backward pass.
@@ -294,21 +445,18 @@ template <int kSize, typename Key>
       if constexpr (kSize == 5) t = OfferKey(d1[j - 2] + kn, t);
       cur[j] = t;
     }
-    Key right = cur[w];
-    for (int j = w - 1; j >= 0; --j) {
-      right = OfferKey(right + hv, cur[j]);
-      cur[j] = right;
-    }
+    ScanBackward(isa, cur, w, hv, ~Key{0xFF}, none);
     if (y < band.y0 || y >= band.y1) continue;
     float* __restrict d = dt->ptr<float>(y);
     unsigned char* __restrict od = orient->ptr<unsigned char>(y);
     for (int j = 0; j < w; ++j) {
       const auto dist = static_cast<std::int32_t>(cur[j] >> 8);
-      d[j] = dist < cap ? static_cast<float>(dist) * scale : truncate;
+      d[j] = DistanceOrTruncation(dist, cap, scale, truncate);
     }
     for (int j = 0; j < w; ++j) {
-      od[j] = static_cast<unsigned char>((cur[j] >> 8) < cap ? (cur[j] & 0xFF)
-                                                             : kNoOrientation);
+      const auto dist = static_cast<std::int32_t>(cur[j] >> 8);
+      const auto o = static_cast<unsigned char>(cur[j] & 0xFF);
+      od[j] = dist < cap ? o : static_cast<unsigned char>(kNoOrientation);
     }
   }
 }
@@ -317,14 +465,12 @@ template <int kSize, typename Key>
 // the set. Only these carry a target attribute: whatever they call without
 // inlining it is the baseline code, so a CPU without AVX2 never reaches an
 // AVX2 instruction unless ChamferDt picked the AVX2 entry points.
-struct BaselineIsa {};
-
 template <int kSize>
 void Run(BaselineIsa, const cv::Mat& src, int src_row0, int width,
          const ChamferMask& mask, std::int32_t cap, float truncate, int c0,
          int c1, ChamferBand band, cv::Mat* dt, ChamferBuffers* buffers) {
-  RunBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1, band, dt,
-                 buffers);
+  RunBody<kSize>(BaselineIsa{}, src, src_row0, width, mask, cap, truncate, c0,
+                 c1, band, dt, buffers);
 }
 
 template <int kSize, typename Key>
@@ -333,21 +479,20 @@ void RunOriented(BaselineIsa, const cv::Mat& src, int src_row0, int width,
                  int c0, int c1, ChamferBand band, const cv::Mat& grey,
                  cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
                  std::vector<int>* source_rows) {
-  RunOrientedBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1,
-                         band, grey, dt, orient, buffer, source_rows);
+  RunOrientedBody<kSize>(BaselineIsa{}, src, src_row0, width, mask, cap,
+                         truncate, c0, c1, band, grey, dt, orient, buffer,
+                         source_rows);
 }
 
 #if QMOCAP_CHAMFER_HAS_AVX2
-struct Avx2Isa {};
-
 template <int kSize>
 [[gnu::target("avx2")]] void Run(Avx2Isa, const cv::Mat& src, int src_row0,
                                  int width, const ChamferMask& mask,
                                  std::int32_t cap, float truncate, int c0,
                                  int c1, ChamferBand band, cv::Mat* dt,
                                  ChamferBuffers* buffers) {
-  RunBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1, band, dt,
-                 buffers);
+  RunBody<kSize>(Avx2Isa{}, src, src_row0, width, mask, cap, truncate, c0, c1,
+                 band, dt, buffers);
 }
 
 template <int kSize, typename Key>
@@ -356,8 +501,8 @@ template <int kSize, typename Key>
     const ChamferMask& mask, std::int32_t cap, float truncate, int c0, int c1,
     ChamferBand band, const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient,
     std::vector<Key>* buffer, std::vector<int>* source_rows) {
-  RunOrientedBody<kSize>(src, src_row0, width, mask, cap, truncate, c0, c1,
-                         band, grey, dt, orient, buffer, source_rows);
+  RunOrientedBody<kSize>(Avx2Isa{}, src, src_row0, width, mask, cap, truncate,
+                         c0, c1, band, grey, dt, orient, buffer, source_rows);
 }
 #endif
 
