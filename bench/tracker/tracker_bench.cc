@@ -11,6 +11,7 @@
 //                        weighting on T threads, resampling), features
 //                        precomputed;
 //   BM_Frame/T           features + filter step: one whole frame in memory.
+// OpenCV runs single-threaded, as in qmocap-track.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -189,4 +190,13 @@ BENCHMARK(BM_Frame)->Arg(1)->Arg(2)->UseRealTime()->Unit(
 }  // namespace
 }  // namespace qmocap::pf
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As qmocap-track runs: the tracker's own workers do the parallel work,
+  // OpenCV runs on the calling thread.
+  cv::setNumThreads(1);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

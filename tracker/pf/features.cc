@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
+#include <vector>
 
 #include "tracker/model/error.h"
 #include "tracker/pf/chamfer.h"
@@ -142,29 +143,45 @@ void FeatureExtractor::MotionRows(const cv::Mat& grey, const cv::Mat& edges,
   const bool normal_flow = options_.motion == MotionMode::kNormalFlow;
   const double nf = options_.normal_flow_px;
   const double min_grad = options_.min_gradient;
+  // |I_t| as its maximum over the (2r + 1)^2 window within the image, so
+  // that an edge pixel that just moved onto uniform background still counts:
+  // the maximum over the window's rows, then over its columns, with r zeros
+  // on either side of the row standing for the columns outside the image
+  // (|I_t| >= 0, and the window holds the pixel itself).
+  std::vector<unsigned char> rows_max(static_cast<std::size_t>(w + 2 * r));
+  std::vector<unsigned char> window_max(static_cast<std::size_t>(w));
+  unsigned char* __restrict vm = rows_max.data() + r;
+  unsigned char* __restrict wm = window_max.data();
   for (int y = y0; y < y1; ++y) {
     unsigned char* m = moving->ptr<unsigned char>(y - moving_row0);
     std::fill_n(m, w, static_cast<unsigned char>(0));
     if (y < 1 || y + 1 >= h) continue;
     const unsigned char* e = edges.ptr<unsigned char>(y);
+    if (w < 3 || cv::countNonZero(edges.row(y).colRange(1, w - 1)) == 0) {
+      continue;
+    }
+    const int wy0 = std::max(y - r, 0), wy1 = std::min(y + r, h - 1);
+    std::fill(rows_max.begin(), rows_max.end(), static_cast<unsigned char>(0));
+    for (int yy = wy0; yy <= wy1; ++yy) {
+      const unsigned char* __restrict a = grey.ptr<unsigned char>(yy);
+      const unsigned char* __restrict b = prev_grey_.ptr<unsigned char>(yy);
+      for (int x = 0; x < w; ++x) {
+        const unsigned char d = a[x] > b[x] ? a[x] - b[x] : b[x] - a[x];
+        vm[x] = d > vm[x] ? d : vm[x];
+      }
+    }
+    std::copy_n(vm - r, w, wm);
+    for (int k = -r + 1; k <= r; ++k) {
+      for (int x = 0; x < w; ++x) {
+        wm[x] = vm[x + k] > wm[x] ? vm[x + k] : wm[x];
+      }
+    }
     const unsigned char* g0 = grey.ptr<unsigned char>(y - 1);
     const unsigned char* g1 = grey.ptr<unsigned char>(y);
     const unsigned char* g2 = grey.ptr<unsigned char>(y + 1);
-    const int wy0 = std::max(y - r, 0), wy1 = std::min(y + r, h - 1);
     for (int x = 1; x + 1 < w; ++x) {
       if (!e[x]) continue;
-      // |I_t| as its maximum over the (2r + 1)^2 window within the image,
-      // so that an edge pixel that just moved onto uniform background still
-      // counts.
-      const int wx0 = std::max(x - r, 0), wx1 = std::min(x + r, w - 1);
-      int d = 0;
-      for (int yy = wy0; yy <= wy1; ++yy) {
-        const unsigned char* a = grey.ptr<unsigned char>(yy);
-        const unsigned char* b = prev_grey_.ptr<unsigned char>(yy);
-        for (int xx = wx0; xx <= wx1; ++xx) {
-          d = std::max(d, std::abs(static_cast<int>(a[xx]) - b[xx]));
-        }
-      }
+      const int d = wm[x];
       if (d <= min_diff) continue;
       if (normal_flow) {
         // Central differences: grey levels per pixel.
@@ -243,10 +260,14 @@ void FeatureExtractor::DtBand(bool motion, ImageFeatures* out, Band* band) {
       d[x] = mo < a[x] ? mo : a[x];
     }
     if (options_.orientation) {
-      const unsigned char* oa = orient_all_.ptr<unsigned char>(y);
-      unsigned char* o = out->orientation.ptr<unsigned char>(y);
+      const unsigned char* __restrict oa = orient_all_.ptr<unsigned char>(y);
+      unsigned char* __restrict o = out->orientation.ptr<unsigned char>(y);
       for (int x = 0; x < w; ++x) {
-        o[x] = k_of * m[x] < a[x] ? kAnyOrientation : oa[x];
+        // A select of bits, which vectorises.
+        const auto moved =
+            static_cast<unsigned char>(0u - (k_of * m[x] < a[x] ? 1u : 0u));
+        o[x] = static_cast<unsigned char>((moved & kAnyOrientation) |
+                                          (~moved & oa[x]));
       }
     }
   }
@@ -286,7 +307,8 @@ void FeatureExtractor::Compute(const cv::Mat& bgr, ImageFeatures* out,
       for (int y = 0; y < h; ++y) {
         const unsigned char* __restrict s = bgr.ptr<unsigned char>(y);
         unsigned char* __restrict b = out->bins.ptr<unsigned char>(y);
-        for (int x = 0; x < 3 * w; ++x) {
+        const int bytes = 3 * w;  // not reloaded through the char pointers
+        for (int x = 0; x < bytes; ++x) {
           b[x] = static_cast<unsigned char>((s[x] * n) >> 8);
         }
       }

@@ -14,6 +14,7 @@
 #include "tracker/pf/edge_cost.h"
 #include "tracker/pf/features.h"
 #include "tracker/pf/priors.h"
+#include "tracker/pf/thread_pool.h"
 
 namespace qmocap::pf {
 namespace {
@@ -44,6 +45,73 @@ TEST(Features, DistanceTransformIsZeroOnEdgesAndTruncated) {
   double maxv;
   cv::minMaxLoc(f.dt, nullptr, &maxv);
   EXPECT_LE(maxv, 10.0);
+}
+
+// The moving-edge image against the rule of features.h computed directly:
+// |I_t| as the maximum over the (2r + 1)^2 window within the image, the
+// normal-flow ratio from central differences; for every dilation radius and
+// motion mode, one and two workers, on random frames whose edges touch the
+// image's border.
+TEST(Features, MovingEdgesFollowTheirDefinition) {
+  cv::RNG rng(21);
+  for (int it = 0; it < 6; ++it) {
+    const int w = 37 + rng.uniform(0, 60), h = 23 + rng.uniform(0, 50);
+    cv::Mat f0(h, w, CV_8UC3), f1(h, w, CV_8UC3);
+    rng.fill(f0, cv::RNG::UNIFORM, 0, 256);
+    f0.copyTo(f1);
+    // Part of the frame changes, part stays.
+    cv::Mat changed = f1(cv::Rect(0, 0, w / 2 + it, h));
+    rng.fill(changed, cv::RNG::UNIFORM, 0, 256);
+    for (MotionMode mode : {MotionMode::kNormalFlow, MotionMode::kDifference}) {
+      for (int r : {0, 1, 2, 4}) {
+        for (int threads : {1, 2}) {
+          FeatureOptions o;
+          o.motion = mode;
+          o.motion_dilate_px = r;
+          o.motion_min_diff = 20.0;
+          FeatureExtractor fx(o);
+          ThreadPool pool(threads);
+          ImageFeatures f;
+          fx.Compute(f0, &f, &pool);
+          const cv::Mat prev = f.grey.clone();
+          fx.Compute(f1, &f, &pool);
+          ASSERT_TRUE(f.has_motion);
+          int marked = 0;
+          for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+              bool want = false;
+              if (x >= 1 && x + 1 < w && y >= 1 && y + 1 < h &&
+                  f.edges.at<unsigned char>(y, x)) {
+                int d = 0;
+                for (int yy = std::max(y - r, 0); yy <= std::min(y + r, h - 1);
+                     ++yy) {
+                  for (int xx = std::max(x - r, 0);
+                       xx <= std::min(x + r, w - 1); ++xx) {
+                    d = std::max(d, std::abs(f.grey.at<unsigned char>(yy, xx) -
+                                             prev.at<unsigned char>(yy, xx)));
+                  }
+                }
+                want = d > o.motion_min_diff;
+                if (want && mode == MotionMode::kNormalFlow) {
+                  const double gx = 0.5 * (f.grey.at<unsigned char>(y, x + 1) -
+                                           f.grey.at<unsigned char>(y, x - 1));
+                  const double gy = 0.5 * (f.grey.at<unsigned char>(y + 1, x) -
+                                           f.grey.at<unsigned char>(y - 1, x));
+                  const double grad =
+                      std::max(std::hypot(gx, gy), o.min_gradient);
+                  want = d >= o.normal_flow_px * grad;
+                }
+              }
+              marked += want;
+              ASSERT_EQ(f.moving.at<unsigned char>(y, x) != 0, want)
+                  << x << "," << y << " r " << r << " threads " << threads;
+            }
+          }
+          EXPECT_GT(marked, 0);
+        }
+      }
+    }
+  }
 }
 
 TEST(Features, NormalFlowMarksOnlyMovingEdges) {
