@@ -10,10 +10,14 @@
 //   BM_FilterStep/T      one filter step of 500 particles (prediction,
 //                        weighting on T threads, resampling), features
 //                        precomputed;
-//   BM_Frame/T           features + filter step: one whole frame in memory.
+//   BM_Frame/T           features + filter step: one whole frame in memory,
+//                        the next frame's edges computed during the weighting
+//                        as qmocap-track does.
 // OpenCV runs single-threaded, as in qmocap-track.
 #include <benchmark/benchmark.h>
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "tests/tracker/pf/test_scene.h"
@@ -175,11 +179,18 @@ void BM_Frame(benchmark::State& state) {
   SetReferences(f, features, &lik);
   ParticleFilter filter(f.model, f.config.filter, &pool);
   filter.Initialise(testing::TestMotion(0));
+  // As Track runs: each frame's edges during the previous frame's weighting.
+  ImageFeatures ahead;
+  fx.ComputeEdges(f.frames[1], &ahead, &pool);
   int k = 1;
   for (auto _ : state) {
-    fx.Compute(f.frames[k % f.frames.size()], &features, &pool);
+    std::swap(features, ahead);
+    fx.ComputeDistances(&features, &pool);
     lik.SetFrame(&features, f.model.rest_pose);
-    filter.Step(k++, &lik);
+    const std::function<void()> next = [&] {
+      fx.ComputeEdges(f.frames[(k + 1) % f.frames.size()], &ahead, nullptr);
+    };
+    filter.Step(k++, &lik, true, &next);
   }
   state.counters["fps"] = benchmark::Counter(
       static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

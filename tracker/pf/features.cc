@@ -275,17 +275,21 @@ void FeatureExtractor::DtBand(bool motion, ImageFeatures* out, Band* band) {
 
 void FeatureExtractor::Compute(const cv::Mat& bgr, ImageFeatures* out,
                                ThreadPool* pool) {
+  ComputeEdges(bgr, out, pool);
+  ComputeDistances(out, pool);
+}
+
+void FeatureExtractor::ComputeEdges(const cv::Mat& bgr, ImageFeatures* out,
+                                    ThreadPool* pool) {
   CV_Assert(bgr.type() == CV_8UC3);
   const int w = bgr.cols, h = bgr.rows;
   out->width = w;
   out->height = h;
   out->colour_bins = options_.colour_bins;
   out->dt_truncate_px = options_.dt_truncate_px;
-  const bool motion = options_.motion != MotionMode::kNone &&
-                      !prev_grey_.empty() && prev_grey_.size() == bgr.size();
   const bool parallel = pool != nullptr && pool->size() >= 2;
 
-  // Stage 1: grey + Canny | colour bins.
+  // Grey + Canny on this thread | colour bins.
   auto stage1 = [&](int job) {
     if (job == 0) {
       if (options_.blur_sigma_px > 0.0) {
@@ -322,6 +326,16 @@ void FeatureExtractor::Compute(const cv::Mat& bgr, ImageFeatures* out,
     stage1(0);
     stage1(1);
   }
+}
+
+void FeatureExtractor::ComputeDistances(ImageFeatures* out, ThreadPool* pool) {
+  const int w = out->width, h = out->height;
+  CV_Assert(out->grey.rows == h && out->grey.cols == w &&
+            out->edges.size() == out->grey.size());
+  const bool motion = options_.motion != MotionMode::kNone &&
+                      !prev_grey_.empty() &&
+                      prev_grey_.size() == out->grey.size();
+  const bool parallel = pool != nullptr && pool->size() >= 2;
 
   // Stage 2, in bands of rows, one per worker: moving edges, both DTs and
   // eq. (13).

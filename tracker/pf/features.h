@@ -128,7 +128,18 @@ class FeatureExtractor {
   // Features of `bgr` (CV_8UC3). The previous call's frame is the reference
   // for motion; the first frame (or after Reset) has none, so d_f = d_all.
   // `pool` (may be null) runs the independent stages concurrently.
+  // Compute is ComputeEdges followed by ComputeDistances.
   void Compute(const cv::Mat& bgr, ImageFeatures* out, ThreadPool* pool);
+
+  // The first stage: grey image, edges and colour bins of `bgr`, on the
+  // calling thread and, when `pool` has two workers or more, the colour bins
+  // on another. It reads nothing of the previous frames, so the next frame's
+  // can run (into another ImageFeatures) while this one's are in use.
+  void ComputeEdges(const cv::Mat& bgr, ImageFeatures* out, ThreadPool* pool);
+  // The second stage, on `out` filled by ComputeEdges: the moving edges
+  // (against the previous frame given to ComputeDistances), both DTs and
+  // eq. (13), in bands of rows on the workers. Frames must come in order.
+  void ComputeDistances(ImageFeatures* out, ThreadPool* pool);
   void Reset();
 
   const FeatureOptions& options() const { return options_; }

@@ -21,6 +21,10 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 // Stream ids that are not particle indices.
 constexpr std::uint64_t kResampleStream = 0xffffffffULL;
 
+// Particles per chunk of the weighting: about 0.1 ms of work, so that the
+// workers end within that of each other.
+constexpr int kEvaluateGrain = 8;
+
 void Require(bool ok, const std::string& source, const std::string& field,
              const std::string& message) {
   if (!ok) throw InputError(source, field, message);
@@ -223,25 +227,35 @@ void ParticleFilter::Diffuse(int frame, int layer) {
   });
 }
 
-void ParticleFilter::Evaluate(ParticleCost* cost) {
+void ParticleFilter::Evaluate(ParticleCost* cost,
+                              const std::function<void()>* alongside) {
+  // Chunks claimed as workers become free: a particle's cost varies with its
+  // pose, and a worker may start late (`alongside`). A cost depends only on
+  // the particle, so the split does not change the result.
   if (!options_.partitioned) {
-    pool_->ParallelFor(options_.particles, [&](int begin, int end, int worker) {
-      for (int i = begin; i < end; ++i) {
-        cost_[i] = cost->Cost(x_[i], worker) + proposal_cost_[0][i] +
-                   proposal_cost_[1][i];
-      }
-    });
+    pool_->ParallelForDynamic(
+        options_.particles, kEvaluateGrain,
+        [&](int begin, int end, int worker) {
+          for (int i = begin; i < end; ++i) {
+            cost_[i] = cost->Cost(x_[i], worker) + proposal_cost_[0][i] +
+                       proposal_cost_[1][i];
+          }
+        },
+        alongside);
     return;
   }
-  pool_->ParallelFor(options_.particles, [&](int begin, int end, int worker) {
-    std::array<double, 2> arm;
-    for (int i = begin; i < end; ++i) {
-      cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
-      arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
-      arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
-      cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
-    }
-  });
+  pool_->ParallelForDynamic(
+      options_.particles, kEvaluateGrain,
+      [&](int begin, int end, int worker) {
+        std::array<double, 2> arm;
+        for (int i = begin; i < end; ++i) {
+          cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
+          arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
+          arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
+          cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
+        }
+      },
+      alongside);
 }
 
 double ParticleFilter::Normalise(std::vector<double>* log_w,
@@ -371,7 +385,8 @@ void ParticleFilter::Resample(int frame, int layer) {
 }
 
 FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
-                                       bool measure) {
+                                       bool measure,
+                                       const std::function<void()>* alongside) {
   FilterStepSummary summary;
   auto t0 = std::chrono::steady_clock::now();
   Predict(frame, measure);
@@ -381,6 +396,11 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
     for (double w : w_) sum_sq += w * w;
     summary.ess = 1.0 / sum_sq;
     summary.resampling_ms = MsSince(t0);
+    if (alongside != nullptr) {
+      t0 = std::chrono::steady_clock::now();
+      (*alongside)();
+      summary.weighting_ms = MsSince(t0);
+    }
     return summary;
   }
   summary.resampling_ms += MsSince(t0);
@@ -394,7 +414,7 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
       summary.resampling_ms += MsSince(t0);
     }
     t0 = std::chrono::steady_clock::now();
-    Evaluate(cost);
+    Evaluate(cost, l == 0 ? alongside : nullptr);
     summary.weighting_ms += MsSince(t0);
     t0 = std::chrono::steady_clock::now();
     const double beta = std::pow(options_.anneal_rate, layers - 1 - l);

@@ -26,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,7 +112,7 @@ struct FilterStepSummary {
   double ess = 0.0;  // effective sample size after weighting, 1/sum(w^2)
   bool resampled = false;
   double min_cost = 0.0;
-  double weighting_ms = 0.0;
+  double weighting_ms = 0.0;   // wall time, `alongside` included
   double resampling_ms = 0.0;  // prediction, normalisation and resampling
 };
 
@@ -131,8 +132,13 @@ class ParticleFilter {
 
   // One frame: predict, then (if `measure`) weight by `cost`, estimate and
   // resample. Without a measurement the filter only predicts (a skipped
-  // frame) and the estimate is the mean of the prediction.
-  FilterStepSummary Step(int frame, ParticleCost* cost, bool measure = true);
+  // frame) and the estimate is the mean of the prediction. `alongside`, when
+  // given, is run once on one worker while the others start on the weighting
+  // (or, without a measurement, before returning): other work of the frame
+  // that would leave workers idle, such as the next frame's first feature
+  // stage. It must not touch the filter or what `cost` reads.
+  FilterStepSummary Step(int frame, ParticleCost* cost, bool measure = true,
+                         const std::function<void()>* alongside = nullptr);
 
   const Pose& estimate() const { return estimate_; }
   int size() const { return options_.particles; }
@@ -144,7 +150,7 @@ class ParticleFilter {
  private:
   void Predict(int frame, bool measure);
   void Diffuse(int frame, int layer);
-  void Evaluate(ParticleCost* cost);
+  void Evaluate(ParticleCost* cost, const std::function<void()>* alongside);
   // log_w_ += -beta * cost_, normalise into w_ (and the arms' weights);
   // returns ESS.
   double Weigh(double beta, bool accumulate);

@@ -1,6 +1,7 @@
 #include "tracker/pf/thread_pool.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 
 namespace qmocap::pf {
@@ -85,6 +86,30 @@ void ThreadPool::ParallelFor(
     const int end =
         static_cast<int>(static_cast<long long>(n) * (worker + 1) / t);
     if (begin < end) fn(begin, end, worker);
+  });
+}
+
+void ThreadPool::ParallelForDynamic(
+    int n, int grain,
+    const std::function<void(int begin, int end, int worker)>& fn,
+    const std::function<void()>* first) {
+  grain = std::max(1, grain);
+  std::atomic<int> next{0};
+  const auto claim = [&](int worker) {
+    for (;;) {
+      const int begin = next.fetch_add(grain, std::memory_order_relaxed);
+      if (begin >= n) return;
+      fn(begin, std::min(n, begin + grain), worker);
+    }
+  };
+  if (threads_ == 1) {
+    if (first != nullptr) (*first)();
+    claim(0);
+    return;
+  }
+  RunOnAll([&](int worker) {
+    if (worker == 0 && first != nullptr) (*first)();
+    claim(worker);
   });
 }
 

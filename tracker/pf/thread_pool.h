@@ -31,6 +31,16 @@ class ThreadPool {
   void ParallelFor(
       int n, const std::function<void(int begin, int end, int worker)>& fn);
 
+  // Calls fn(begin, end, worker) on chunks of at most `grain` items of
+  // [0, n), which the workers claim in order as they become free; worker 0
+  // first runs `first` when it is given, and then joins in. Which worker
+  // runs an item varies from run to run, so the result must depend only on
+  // the item.
+  void ParallelForDynamic(
+      int n, int grain,
+      const std::function<void(int begin, int end, int worker)>& fn,
+      const std::function<void()>* first = nullptr);
+
  private:
   void WorkerLoop(int worker);
 

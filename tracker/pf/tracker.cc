@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <future>
 
 #include "tracker/model/error.h"
@@ -175,31 +176,66 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     progress.Update(1);
   }
 
-  for (int k = 1;; ++k) {
-    bool bad = false;
+  // Frames k >= 1. While frame k is weighted, one worker computes the first
+  // feature stage (edges, colour bins) of frame k + 1, which would otherwise
+  // leave the other workers idle; the second stage (the DTs, against the
+  // previous frame) runs at the start of frame k + 1. Frames are read one
+  // ahead, outside the timing.
+  struct Ahead {
+    bool have = false;   // a frame was read
+    bool bad = false;    // unreadable, to be skipped
+    bool edges = false;  // its first feature stage is done
+    cv::Mat frame;
+  };
+  const auto read = [&](Ahead* a) {
+    *a = Ahead{};
     try {
-      if (!reader.Next(&frame)) break;
+      a->have = reader.Next(&a->frame);
     } catch (const BadFrameError&) {
       if (!options.skip_bad_frames) throw;
-      bad = true;
+      a->have = true;
+      a->bad = true;
     }
+  };
+  ImageFeatures ahead_features;
+  cv::Mat ahead_processed;
+  Ahead next;
+  read(&next);
+  for (int k = 1; next.have; ++k) {
+    Ahead current = std::move(next);
+    read(&next);
+    if (current.edges) std::swap(features, ahead_features);
     FrameStat stat;
     stat.frame = k;
     const Clock::time_point t0 = Clock::now();
+    // The next frame's first stage, on one worker during this frame's
+    // weighting; it writes only ahead_features and ahead_processed, which
+    // nothing of this frame reads.
+    const std::function<void()> look_ahead = [&] {
+      if (!options.look_ahead || !next.have || next.bad) return;
+      const Clock::time_point ta = Clock::now();
+      view.Resize(next.frame, &ahead_processed);
+      extractor.ComputeEdges(ahead_processed, &ahead_features, nullptr);
+      next.edges = true;
+      stat.lookahead_ms = MsSince(ta);
+    };
     FilterStepSummary step;
-    if (bad) {
-      step = filter.Step(k, &likelihood, false);
+    if (current.bad) {
+      step = filter.Step(k, &likelihood, false, &look_ahead);
       stat.skipped = true;
       summary.skipped_frames.push_back(k);
     } else {
-      view.Resize(frame, &processed);
-      extractor.Compute(processed, &features, &pool);
+      if (!current.edges) {
+        view.Resize(current.frame, &processed);
+        extractor.ComputeEdges(processed, &features, &pool);
+      }
+      extractor.ComputeDistances(&features, &pool);
       stat.features_ms = MsSince(t0);
       const Pose x_def = config.likelihood.prior.to_last_estimate
                              ? filter.estimate()
                              : model.rest_pose;
       likelihood.SetFrame(&features, x_def);
-      step = filter.Step(k, &likelihood, true);
+      step = filter.Step(k, &likelihood, true, &look_ahead);
     }
     stat.weighting_ms = step.weighting_ms;
     stat.resampling_ms = step.resampling_ms;
@@ -210,11 +246,11 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     summary.estimate.frames.push_back(k);
     summary.estimate.poses.push_back(filter.estimate());
     if (overlay) {
-      if (bad) {
+      if (current.bad) {
         canvas =
             cv::Mat::zeros(input_camera.height, input_camera.width, CV_8UC3);
       } else {
-        frame.copyTo(canvas);
+        current.frame.copyTo(canvas);
       }
       DrawContours(likelihood.Project(filter.estimate()), &canvas, to_input);
       overlay->Write(canvas);
@@ -233,6 +269,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     summary.features_ms += s.features_ms;
     summary.weighting_ms += s.weighting_ms;
     summary.resampling_ms += s.resampling_ms;
+    summary.lookahead_ms += s.lookahead_ms;
   }
   std::sort(ms.begin(), ms.end());
   const std::size_t n = ms.size();
@@ -256,6 +293,7 @@ nlohmann::json RunJson(const TrackSummary& summary,
                          {"ess", s.ess},
                          {"features_ms", s.features_ms},
                          {"weighting_ms", s.weighting_ms},
+                         {"lookahead_ms", s.lookahead_ms},
                          {"resampling_ms", s.resampling_ms},
                          {"min_cost", s.min_cost},
                          {"skipped", s.skipped}});
@@ -291,9 +329,11 @@ nlohmann::json RunJson(const TrackSummary& summary,
       {"timing",
        {{"features_ms", summary.features_ms * per},
         {"weighting_ms", summary.weighting_ms * per},
+        {"lookahead_ms", summary.lookahead_ms * per},
         {"resampling_ms", summary.resampling_ms * per},
         {"total_features_ms", summary.features_ms},
         {"total_weighting_ms", summary.weighting_ms},
+        {"total_lookahead_ms", summary.lookahead_ms},
         {"total_resampling_ms", summary.resampling_ms}}},
   };
 }

@@ -47,6 +47,9 @@ struct TrackRunOptions {
   int threads = 1;
   bool quiet = false;
   bool skip_bad_frames = false;
+  // Compute each frame's first feature stage during the previous frame's
+  // weighting, on one worker (the same output either way).
+  bool look_ahead = true;
   // Where to write the overlay (empty: no overlay).
   std::filesystem::path overlay_dir;
   void Check() const;
@@ -55,9 +58,14 @@ struct TrackRunOptions {
 struct FrameStat {
   int frame = 0;
   double ms = 0.0;  // compute time, frame I/O excluded
+  // This frame's image features that the weighting waited for: both stages
+  // for frame 0 (and where the first was not done ahead), else the DTs.
   double features_ms = 0.0;
-  double weighting_ms = 0.0;
+  double weighting_ms = 0.0;  // wall time, lookahead_ms overlapped in it
   double resampling_ms = 0.0;
+  // The next frame's first feature stage, run on one worker during this
+  // frame's weighting.
+  double lookahead_ms = 0.0;
   double ess = 0.0;
   double min_cost = 0.0;
   bool skipped = false;
@@ -70,6 +78,7 @@ struct TrackSummary {
   double features_ms = 0.0;  // totals
   double weighting_ms = 0.0;
   double resampling_ms = 0.0;
+  double lookahead_ms = 0.0;
   double fps = 0.0;  // frames / total compute time
   double ms_per_frame_median = 0.0;
   std::array<cv::Rect, 2> reference_rect;  // input pixels

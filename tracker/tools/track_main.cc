@@ -281,10 +281,11 @@ int Run(const Flags& f) {
     std::printf("  %.1f frames/s compute, median %.2f ms/frame\n", summary.fps,
                 summary.ms_per_frame_median);
     std::printf(
-        "  per frame: features %.2f ms, weighting %.2f ms, "
-        "prediction+resampling %.2f ms\n",
+        "  per frame: features %.2f ms, weighting %.2f ms (with the next "
+        "frame's edges, %.2f ms, on one worker), prediction+resampling %.2f "
+        "ms\n",
         summary.features_ms / n, summary.weighting_ms / n,
-        summary.resampling_ms / n);
+        summary.lookahead_ms / n, summary.resampling_ms / n);
     BenchmarkParticle(setup, in_memory, config);
   }
   return kExitOk;

@@ -117,20 +117,26 @@ TEST(Likelihood, CollidingPoseIsPenalised) {
   EXPECT_NEAR(t.total, t.edges + 7.0, 1e-9);
 }
 
+// Track's input for the synth sequence in `seq`, from frame 0 of its ground
+// truth.
+TrackSetup SequenceSetup(const fs::path& seq) {
+  const SequenceInfo info = ReadSequenceInfo(seq);
+  TrackSetup setup;
+  setup.model = info.model;
+  setup.camera = info.camera;
+  setup.initial = ReadPoseCsv((seq / "groundtruth.csv").string()).poses[0];
+  setup.frames = OpenSequenceFrames(seq, info.frame_count, info.camera.width,
+                                    info.camera.height);
+  return setup;
+}
+
 TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
   const fs::path dir = TempDir("track");
   testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(320, 240),
                              12, false);
   PoseTable results[2];
   for (int r = 0; r < 2; ++r) {
-    const SequenceInfo info = ReadSequenceInfo(dir / "seq");
-    TrackSetup setup;
-    setup.model = info.model;
-    setup.camera = info.camera;
-    setup.initial =
-        ReadPoseCsv((dir / "seq" / "groundtruth.csv").string()).poses[0];
-    setup.frames = OpenSequenceFrames(dir / "seq", info.frame_count,
-                                      info.camera.width, info.camera.height);
+    TrackSetup setup = SequenceSetup(dir / "seq");
     TrackRunOptions o;
     o.config.filter.particles = 150;
     o.threads = r == 0 ? 1 : 3;
@@ -151,22 +157,50 @@ TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
   fs::remove_all(dir);
 }
 
+// Each frame's edges are computed during the previous frame's weighting:
+// the track is the same bit for bit as computing them in turn, with
+// unreadable frames (skipped) in a row and at the end.
+TEST(Track, LookAheadGivesTheSameTrack) {
+  const fs::path dir = TempDir("track_ahead");
+  testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(320, 240),
+                             12, false);
+  for (int k : {3, 4, 11}) {
+    std::ofstream(FramePath(dir / "seq", k), std::ios::trunc) << "bad";
+  }
+  TrackSummary results[2];
+  for (int r = 0; r < 2; ++r) {
+    TrackSetup setup = SequenceSetup(dir / "seq");
+    TrackRunOptions o;
+    o.config.filter.particles = 100;
+    o.threads = 2;
+    o.quiet = true;
+    o.skip_bad_frames = true;
+    o.look_ahead = r == 1;
+    results[r] = Track(&setup, o);
+  }
+  EXPECT_EQ(results[1].skipped_frames, (std::vector<int>{3, 4, 11}));
+  EXPECT_EQ(results[0].skipped_frames, results[1].skipped_frames);
+  ASSERT_EQ(results[0].estimate.poses.size(), 12u);
+  ASSERT_EQ(results[1].estimate.poses.size(), 12u);
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(results[0].estimate.poses[k], results[1].estimate.poses[k])
+        << "frame " << k;
+  }
+  EXPECT_EQ(results[0].frames[1].lookahead_ms, 0.0);
+  EXPECT_GT(results[1].frames[1].lookahead_ms, 0.0);
+  fs::remove_all(dir);
+}
+
 // Frames at twice the VGA resolution and focal length are measured at about
 // VGA size (features.scale auto), and the result is still a good track.
 TEST(Track, SharpFramesAreProcessedAtTheReferenceScale) {
   const fs::path dir = TempDir("track_hd");
   testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(1280, 960),
                              8, false);
-  const SequenceInfo info = ReadSequenceInfo(dir / "seq");
   const PoseTable gt = ReadPoseCsv((dir / "seq" / "groundtruth.csv").string());
   cv::Rect auto_rect;
   for (const double scale : {0.0, 1.0}) {
-    TrackSetup setup;
-    setup.model = info.model;
-    setup.camera = info.camera;
-    setup.initial = gt.poses[0];
-    setup.frames = OpenSequenceFrames(dir / "seq", info.frame_count,
-                                      info.camera.width, info.camera.height);
+    TrackSetup setup = SequenceSetup(dir / "seq");
     TrackRunOptions o;
     o.config.filter.particles = 150;
     o.config.features.scale = scale;
@@ -259,9 +293,15 @@ TEST_F(TrackCommand, WritesEstimateAndRunJson) {
   EXPECT_EQ(j["particles"], 40);
   EXPECT_EQ(j["per_frame"].size(), 6u);
   EXPECT_TRUE(j["per_frame"][1].contains("ess"));
-  for (const char* key : {"features_ms", "weighting_ms", "resampling_ms"}) {
+  for (const char* key :
+       {"features_ms", "weighting_ms", "resampling_ms", "lookahead_ms"}) {
     EXPECT_TRUE(j["timing"].contains(key)) << key;
+    EXPECT_TRUE(j["per_frame"][1].contains(key)) << key;
   }
+  // The next frame's edges are computed during every frame's weighting but
+  // the last.
+  EXPECT_GT(j["per_frame"][1]["lookahead_ms"].get<double>(), 0.0);
+  EXPECT_EQ(j["per_frame"][5]["lookahead_ms"].get<double>(), 0.0);
   // Existing output without --force: refused, left alone.
   EXPECT_EQ(RunTrack(Seq().string() + " -o " + out.string() + kFlags), 2);
   EXPECT_TRUE(fs::exists(out / "estimate.csv"));
@@ -377,6 +417,35 @@ TEST_F(TrackCommand, SkipBadFramesPredictsThroughThem) {
   const auto j = nlohmann::json::parse(ReadText(out / "run.json"));
   EXPECT_EQ(j["skipped_frames"], nlohmann::json::array({3}));
   EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).frames.size(), 6u);
+
+  // Two in a row right after the first frame, and the last: the next
+  // frame's edges are computed during a frame's weighting, and a skipped
+  // frame must neither use nor lose them. Whether the last frame is readable
+  // changes nothing before it: with only 1 and 2 unreadable, frames 0-4 come
+  // out the same, and frame 5 is measured instead of predicted.
+  const auto track_without = [&](const std::string& name,
+                                 const std::vector<int>& unreadable) {
+    const fs::path seq = Copy("seq_" + name);
+    for (int k : unreadable) {
+      std::ofstream(FramePath(seq, k), std::ios::binary | std::ios::trunc)
+          << "garbage";
+    }
+    const fs::path dir = Dir() / ("out_" + name);
+    EXPECT_EQ(RunTrack(seq.string() + " -o " + dir.string() + kFlags +
+                       " --skip-bad-frames"),
+              0);
+    const auto run = nlohmann::json::parse(ReadText(dir / "run.json"));
+    EXPECT_EQ(run["skipped_frames"].get<std::vector<int>>(), unreadable);
+    return ReadPoseCsv((dir / "estimate.csv").string());
+  };
+  const PoseTable est2 = track_without("skip2", {1, 2, 5});
+  const PoseTable est3 = track_without("skip3", {1, 2});
+  ASSERT_EQ(est2.frames.size(), 6u);
+  ASSERT_EQ(est3.frames.size(), 6u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(est2.poses[k], est3.poses[k]) << "frame " << k;
+  }
+  EXPECT_NE(est2.poses[5], est3.poses[5]);
 }
 
 TEST_F(TrackCommand, ImageFolderWithCameraAndInit) {
