@@ -189,70 +189,81 @@ template <typename Key>
 // with the last result before it plus the moves in between. The integer
 // sums are exact, so the result is the scalar scan's bit for bit. No sum
 // overflows: values are at most fill < 2^30 plus 8 moves of 2^24 at most.
+// kForward sweeps left to right (lane i follows lane i - 1), else right to
+// left.
+template <bool kForward>
+class VectorScan {
+ public:
+  [[gnu::target("avx2")]] VectorScan(std::int32_t hv, std::int32_t keep,
+                                     std::int32_t fill)
+      : keep_(_mm256_set1_epi32(keep)),
+        fill_(_mm256_set1_epi32(fill)),
+        h1_(_mm256_set1_epi32(hv)),
+        h2_(_mm256_set1_epi32(2 * hv)),
+        h4_(_mm256_set1_epi32(4 * hv)) {
+    if constexpr (kForward) {
+      shift1_ = _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6);
+      shift2_ = _mm256_setr_epi32(0, 0, 0, 1, 2, 3, 4, 5);
+      shift4_ = _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 2, 3);
+      end_ = _mm256_set1_epi32(7);
+      // Lane i is i + 1 moves from the pixel before the vector.
+      steps_ =
+          _mm256_mullo_epi32(_mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 8), h1_);
+    } else {
+      shift1_ = _mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 7);
+      shift2_ = _mm256_setr_epi32(2, 3, 4, 5, 6, 7, 7, 7);
+      shift4_ = _mm256_setr_epi32(4, 5, 6, 7, 7, 7, 7, 7);
+      end_ = _mm256_setzero_si256();
+      // Lane i is 8 - i moves from the pixel after the vector.
+      steps_ =
+          _mm256_mullo_epi32(_mm256_setr_epi32(8, 7, 6, 5, 4, 3, 2, 1), h1_);
+    }
+  }
+
+  // Scans the 8 values at p, given the last result before them in the sweep
+  // (broadcast), stores them and returns the new last result, broadcast.
+  [[gnu::target("avx2")]] __m256i Step(std::int32_t* p, __m256i carry) const {
+    // The lanes that a shift leaves empty, by the sweep's direction.
+    constexpr int kFill1 = kForward ? 0x01 : 0x80;
+    constexpr int kFill2 = kForward ? 0x03 : 0xC0;
+    constexpr int kFill4 = kForward ? 0x0F : 0xF0;
+    __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    __m256i t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, shift1_),
+                                   fill_, kFill1);
+    v = BestOf(_mm256_add_epi32(t, h1_), v, keep_);
+    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, shift2_), fill_,
+                           kFill2);
+    v = BestOf(_mm256_add_epi32(t, h2_), v, keep_);
+    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, shift4_), fill_,
+                           kFill4);
+    v = BestOf(_mm256_add_epi32(t, h4_), v, keep_);
+    v = BestOf(_mm256_add_epi32(carry, steps_), v, keep_);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);
+    return _mm256_permutevar8x32_epi32(v, end_);
+  }
+
+ private:
+  __m256i keep_, fill_, h1_, h2_, h4_;
+  __m256i shift1_, shift2_, shift4_, end_, steps_;
+};
+
 [[gnu::target("avx2")]] void ScanForward(Avx2Isa, std::int32_t* cur, int w,
                                          std::int32_t hv, std::int32_t keep,
                                          std::int32_t fill) {
-  const __m256i k = _mm256_set1_epi32(keep);
-  const __m256i f = _mm256_set1_epi32(fill);
-  const __m256i h1 = _mm256_set1_epi32(hv);
-  const __m256i h2 = _mm256_set1_epi32(2 * hv);
-  const __m256i h4 = _mm256_set1_epi32(4 * hv);
-  const __m256i up1 = _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6);
-  const __m256i up2 = _mm256_setr_epi32(0, 0, 0, 1, 2, 3, 4, 5);
-  const __m256i up4 = _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 2, 3);
-  const __m256i last = _mm256_set1_epi32(7);
-  // Lane i is i + 1 moves from the pixel before the vector.
-  const __m256i steps =
-      _mm256_mullo_epi32(_mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 8), h1);
+  const VectorScan<true> scan(hv, keep, fill);
   __m256i carry = _mm256_set1_epi32(cur[-1]);
   int j = 0;
-  for (; j + 8 <= w; j += 8) {
-    __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cur + j));
-    __m256i t =
-        _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, up1), f, 0x01);
-    v = BestOf(_mm256_add_epi32(t, h1), v, k);
-    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, up2), f, 0x03);
-    v = BestOf(_mm256_add_epi32(t, h2), v, k);
-    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, up4), f, 0x0F);
-    v = BestOf(_mm256_add_epi32(t, h4), v, k);
-    v = BestOf(_mm256_add_epi32(carry, steps), v, k);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(cur + j), v);
-    carry = _mm256_permutevar8x32_epi32(v, last);
-  }
+  for (; j + 8 <= w; j += 8) carry = scan.Step(cur + j, carry);
   ScanForward(BaselineIsa{}, cur + j, w - j, hv, keep, fill);
 }
 
 [[gnu::target("avx2")]] void ScanBackward(Avx2Isa, std::int32_t* cur, int w,
                                           std::int32_t hv, std::int32_t keep,
                                           std::int32_t fill) {
-  const __m256i k = _mm256_set1_epi32(keep);
-  const __m256i f = _mm256_set1_epi32(fill);
-  const __m256i h1 = _mm256_set1_epi32(hv);
-  const __m256i h2 = _mm256_set1_epi32(2 * hv);
-  const __m256i h4 = _mm256_set1_epi32(4 * hv);
-  const __m256i down1 = _mm256_setr_epi32(1, 2, 3, 4, 5, 6, 7, 7);
-  const __m256i down2 = _mm256_setr_epi32(2, 3, 4, 5, 6, 7, 7, 7);
-  const __m256i down4 = _mm256_setr_epi32(4, 5, 6, 7, 7, 7, 7, 7);
-  const __m256i first = _mm256_setzero_si256();
-  // Lane i is 8 - i moves from the pixel after the vector.
-  const __m256i steps =
-      _mm256_mullo_epi32(_mm256_setr_epi32(8, 7, 6, 5, 4, 3, 2, 1), h1);
+  const VectorScan<false> scan(hv, keep, fill);
   __m256i carry = _mm256_set1_epi32(cur[w]);
   int j = w;
-  for (; j >= 8; j -= 8) {
-    std::int32_t* p = cur + j - 8;
-    __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    __m256i t =
-        _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, down1), f, 0x80);
-    v = BestOf(_mm256_add_epi32(t, h1), v, k);
-    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, down2), f, 0xC0);
-    v = BestOf(_mm256_add_epi32(t, h2), v, k);
-    t = _mm256_blend_epi32(_mm256_permutevar8x32_epi32(v, down4), f, 0xF0);
-    v = BestOf(_mm256_add_epi32(t, h4), v, k);
-    v = BestOf(_mm256_add_epi32(carry, steps), v, k);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);
-    carry = _mm256_permutevar8x32_epi32(v, first);
-  }
+  for (; j >= 8; j -= 8) carry = scan.Step(cur + j - 8, carry);
   ScanBackward(BaselineIsa{}, cur, j, hv, keep, fill);
 }
 #endif
