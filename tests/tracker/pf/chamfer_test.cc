@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -64,6 +65,63 @@ void Dt(const Case& c, int mask, float truncate, bool orient, int bands,
     ChamferDt(c.src, 0, c.src.cols, c.src.rows, ChamferMaskOf(mask), truncate,
               band, orient ? &c.grey : nullptr, dt, orient ? o : nullptr,
               &buffers, isa);
+  }
+}
+
+// The same image bit for bit, else the first pixel where they differ.
+::testing::AssertionResult SameImage(const cv::Mat& got, const cv::Mat& want) {
+  if (got.size() != want.size() || got.type() != want.type()) {
+    return ::testing::AssertionFailure() << "size or type differs";
+  }
+  cv::Mat diff;
+  cv::compare(got.reshape(1), want.reshape(1), diff, cv::CMP_NE);
+  std::vector<cv::Point> where;
+  cv::findNonZero(diff, where);
+  if (where.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << where.size() << " pixels differ, the first at " << where[0].x << ","
+         << where[0].y;
+}
+
+// OpenCV's truncated labelled 5x5 DT of the case's sources, and the
+// orientation of the source it labels each pixel with (kNoOrientation where
+// the distance reaches the truncation): what ChamferDt with orientation
+// must give.
+void OpenCvOrientedDt(const Case& c, float truncate, cv::Mat* dt,
+                      cv::Mat* orientation) {
+  cv::Mat inv, labels;
+  cv::bitwise_not(c.src, inv);
+  cv::distanceTransform(inv, *dt, labels, cv::DIST_L2, 5, cv::DIST_LABEL_PIXEL);
+  cv::min(*dt, truncate, *dt);
+  std::vector<int> table{kNoOrientation};
+  for (int y = 0; y < c.src.rows; ++y) {
+    for (int x = 0; x < c.src.cols; ++x) {
+      if (c.src.at<unsigned char>(y, x)) {
+        table.push_back(Orientation(c.grey, x, y));
+      }
+    }
+  }
+  orientation->create(c.src.size(), CV_8U);
+  for (int y = 0; y < c.src.rows; ++y) {
+    for (int x = 0; x < c.src.cols; ++x) {
+      orientation->at<unsigned char>(y, x) = static_cast<unsigned char>(
+          dt->at<float>(y, x) < truncate ? table[labels.at<int>(y, x)]
+                                         : kNoOrientation);
+    }
+  }
+}
+
+// Computing the DT in each of `bands` bands gives dt1 and o1 (one band).
+void ExpectSameInBands(const Case& c, int mask, float truncate, bool orient,
+                       std::initializer_list<int> bands, const cv::Mat& dt1,
+                       const cv::Mat& o1) {
+  for (int n : bands) {
+    cv::Mat dt, o;
+    Dt(c, mask, truncate, orient, n, &dt, &o);
+    ASSERT_TRUE(SameImage(dt, dt1)) << n << " bands";
+    if (orient) {
+      ASSERT_TRUE(SameImage(o, o1)) << n << " bands";
+    }
   }
 }
 
@@ -159,31 +217,13 @@ TEST(Chamfer, MatchesOpenCvDistanceTransform) {
               << static_cast<int>(isa);
         }
       }
-      cv::Mat ref, labels, dt, o;
-      cv::distanceTransform(inv, ref, labels, cv::DIST_L2, 5,
-                            cv::DIST_LABEL_PIXEL);
-      cv::min(ref, truncate, ref);
-      std::vector<int> table{kNoOrientation};
-      for (int y = 0; y < c.src.rows; ++y) {
-        for (int x = 0; x < c.src.cols; ++x) {
-          if (c.src.at<unsigned char>(y, x)) {
-            table.push_back(Orientation(c.grey, x, y));
-          }
-        }
-      }
+      cv::Mat ref, want, dt, o;
+      OpenCvOrientedDt(c, truncate, &ref, &want);
       for (ChamferIsa isa : AvailableIsas()) {
         Dt(c, 5, truncate, true, 1, &dt, &o, isa);
-        ASSERT_EQ(cv::norm(dt, ref, cv::NORM_INF), 0.0) << truncate;
-        for (int y = 0; y < c.src.rows; ++y) {
-          for (int x = 0; x < c.src.cols; ++x) {
-            const int want = ref.at<float>(y, x) < truncate
-                                 ? table[labels.at<int>(y, x)]
-                                 : kNoOrientation;
-            ASSERT_EQ(o.at<unsigned char>(y, x), want)
-                << x << "," << y << " truncate " << truncate << " isa "
-                << static_cast<int>(isa);
-          }
-        }
+        ASSERT_TRUE(SameImage(dt, ref)) << "truncate " << truncate;
+        ASSERT_TRUE(SameImage(o, want))
+            << "truncate " << truncate << " isa " << static_cast<int>(isa);
       }
     }
   }
@@ -199,14 +239,7 @@ TEST(Chamfer, BandsGiveTheSameResult) {
         for (bool orient : {false, true}) {
           cv::Mat dt1, o1;
           Dt(c, mask, truncate, orient, 1, &dt1, &o1);
-          for (int bands : {2, 3, 7}) {
-            cv::Mat dt, o;
-            Dt(c, mask, truncate, orient, bands, &dt, &o);
-            ASSERT_EQ(cv::norm(dt, dt1, cv::NORM_INF), 0.0) << bands;
-            if (orient) {
-              ASSERT_EQ(cv::norm(o, o1, cv::NORM_INF), 0.0) << bands;
-            }
-          }
+          ExpectSameInBands(c, mask, truncate, orient, {2, 3, 7}, dt1, o1);
         }
       }
     }
@@ -246,36 +279,12 @@ TEST(Chamfer, SparseRowsMatchOpenCvInAnyBanding) {
                 << "mask " << mask << " truncate " << truncate;
           } else if (mask == 5) {
             // The orientation of the source OpenCV's labelled DT picks.
-            cv::Mat lref, labels;
-            cv::distanceTransform(inv, lref, labels, cv::DIST_L2, 5,
-                                  cv::DIST_LABEL_PIXEL);
-            cv::min(lref, truncate, lref);
-            ASSERT_EQ(cv::norm(dt1, lref, cv::NORM_INF), 0.0) << truncate;
-            std::vector<int> table{kNoOrientation};
-            for (int y = 0; y < c.src.rows; ++y) {
-              for (int x = 0; x < c.src.cols; ++x) {
-                if (c.src.at<unsigned char>(y, x)) {
-                  table.push_back(Orientation(c.grey, x, y));
-                }
-              }
-            }
-            for (int y = 0; y < c.src.rows; ++y) {
-              for (int x = 0; x < c.src.cols; ++x) {
-                const int want = lref.at<float>(y, x) < truncate
-                                     ? table[labels.at<int>(y, x)]
-                                     : kNoOrientation;
-                ASSERT_EQ(o1.at<unsigned char>(y, x), want) << x << "," << y;
-              }
-            }
+            cv::Mat lref, want;
+            OpenCvOrientedDt(c, truncate, &lref, &want);
+            ASSERT_TRUE(SameImage(dt1, lref)) << truncate;
+            ASSERT_TRUE(SameImage(o1, want)) << truncate;
           }
-          for (int bands : {2, 5}) {
-            cv::Mat dt, o;
-            Dt(c, mask, truncate, orient, bands, &dt, &o);
-            ASSERT_EQ(cv::norm(dt, dt1, cv::NORM_INF), 0.0) << bands;
-            if (orient) {
-              ASSERT_EQ(cv::norm(o, o1, cv::NORM_INF), 0.0) << bands;
-            }
-          }
+          ExpectSameInBands(c, mask, truncate, orient, {2, 5}, dt1, o1);
         }
       }
     }
