@@ -157,6 +157,20 @@ TEST(SceneBvh, MappingIsAutomaticWhenAbsentOrAuto) {
   EXPECT_EQ(given.motion.bvh.root, "Hips");
 }
 
+// The natural-pace CMU example named in README.md: the clip shipped in
+// scenes/motion, its joints found by the automatic mapping, at 30 frames/s
+// and the clip's own speed.
+TEST(ExampleScenes, NaturalPaceMocapLoadsWithTheAutomaticMapping) {
+  const Scene s = LoadScene((fs::path(QMOCAP_SOURCE_DIR) /
+                             "scenes/examples/mocap_cmu_102_natural.yaml")
+                                .string());
+  EXPECT_EQ(s.motion.type, MotionType::kBvh);
+  EXPECT_TRUE(s.motion.bvh.auto_mapping);
+  EXPECT_EQ(fs::path(s.motion.bvh.file).filename(), "cmu_102_01.bvh");
+  EXPECT_DOUBLE_EQ(s.motion.bvh.speed, 1.0);
+  EXPECT_DOUBLE_EQ(s.fps, 30.0);
+}
+
 TEST(SceneErrors, MappingNeitherAutoNorJoints) {
   const std::string bvh =
       (fs::path(QMOCAP_SOURCE_DIR) / "scenes/motion/cmu_102_01.bvh").string();
