@@ -15,3 +15,8 @@ look_at:
   eye: [0.0, 0.0, 2.4]
   target: [0.0, -0.15, 0.0]
   up: [0.0, 1.0, 0.0]
+# Optional: the lens distortion of a calibrated camera, OpenCV's coefficients
+# k1 k2 p1 p2 [k3 [k4 k5 k6 [s1 s2 s3 s4]]] as cv::calibrateCamera gives them
+# (K above is then the calibrated camera matrix). The frames are undistorted
+# before tracking.
+# distortion: [-0.3, 0.1, 0.001, -0.001, -0.02]

@@ -7,6 +7,7 @@ qmocap_library(tracker
     edge_cost.cc
     features.cc
     input.cc
+    lens.cc
     likelihood.cc
     outputs.cc
     particle_filter.cc

@@ -255,8 +255,19 @@ InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
   return init;
 }
 
-Camera LoadCameraFileStrict(const std::string& path) {
+CameraFile LoadCameraFileStrict(const std::string& path) {
   YamlMap map(LoadYamlFile(path), path);
+  CameraFile file;
+  // Read (and so marked as known) before the pinhole fields are parsed.
+  file.distortion =
+      map.OptionalDoubles("distortion", -1).value_or(std::vector<double>{});
+  const std::size_t n = file.distortion.size();
+  if (map.Has("distortion") && n != 4 && n != 5 && n != 8 && n != 12) {
+    map.Fail("distortion",
+             "must list 4, 5, 8 or 12 coefficients (k1 k2 p1 p2 [k3 [k4 k5 "
+             "k6 [s1 s2 s3 s4]]], OpenCV's order), got " +
+                 std::to_string(n));
+  }
   for (const char* key : {"width", "height"}) {
     if (!map.Has(key)) map.Fail(key, "is required");
   }
@@ -268,9 +279,9 @@ Camera LoadCameraFileStrict(const std::string& path) {
   if (!map.Has("camera_from_world") && !map.Has("look_at")) {
     map.Fail("camera_from_world", "is required (or give look_at)");
   }
-  Camera camera = ParseCamera(map);
-  camera.Check(path);
-  return camera;
+  file.camera = ParseCamera(map);
+  file.camera.Check(path);
+  return file;
 }
 
 }  // namespace qmocap::pf

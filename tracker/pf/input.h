@@ -71,8 +71,14 @@ struct InitSpec {
 InitSpec LoadInitFile(const std::string& path, const Camera& camera);
 
 // A camera file for real video: every intrinsic and extrinsic field required
-// (width, height, K or fx/fy/cx/cy, camera_from_world or look_at), finite.
-Camera LoadCameraFileStrict(const std::string& path);
+// (width, height, K or fx/fy/cx/cy, camera_from_world or look_at), finite,
+// and optionally the lens's `distortion` coefficients (lens.h: 4, 5, 8 or
+// 12 numbers in OpenCV's order).
+struct CameraFile {
+  Camera camera;
+  std::vector<double> distortion;  // empty when the file gives none
+};
+CameraFile LoadCameraFileStrict(const std::string& path);
 
 }  // namespace qmocap::pf
 

@@ -40,6 +40,9 @@ struct TrackSetup {
   // come from the projection of the initial pose (HandRectFromPose).
   std::array<std::optional<cv::Rect>, 2> hand_rect;
   std::unique_ptr<FrameSource> frames;
+  // The lens distortion removed from `frames` before they got here (lens.h;
+  // empty: none), for run.json.
+  std::vector<double> lens_distortion;
 };
 
 struct TrackRunOptions {

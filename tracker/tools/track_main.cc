@@ -28,6 +28,7 @@
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
 #include "tracker/pf/input.h"
+#include "tracker/pf/lens.h"
 #include "tracker/pf/likelihood.h"
 #include "tracker/pf/outputs.h"
 #include "tracker/pf/rng.h"
@@ -121,7 +122,9 @@ TrackSetup SetupFromVideo(const Flags& f) {
                      "a video or image folder needs --init init.yaml");
   }
   TrackSetup setup;
-  setup.camera = LoadCameraFileStrict(f.camera);
+  const CameraFile camera_file = LoadCameraFileStrict(f.camera);
+  setup.camera = camera_file.camera;
+  const LensDistortion lens(camera_file.distortion, f.camera);
   setup.model = f.model.empty() ? Model{} : LoadModelFile(f.model);
   setup.model.Check(f.model.empty() ? "model" : f.model);
   const InitSpec init = LoadInitFile(f.init, setup.camera);
@@ -133,6 +136,23 @@ TrackSetup SetupFromVideo(const Flags& f) {
         OpenImageFolder(f.input, setup.camera.width, setup.camera.height);
   } else {
     setup.frames = OpenVideo(f.input, setup.camera.width, setup.camera.height);
+  }
+  if (!lens.IsIdentity()) {
+    // Everything after this sees the pinhole image of the camera's K; the
+    // hand rectangles were drawn on the frames as recorded.
+    auto undistorter = std::make_shared<const Undistorter>(setup.camera, lens);
+    for (int s = 0; s < 2; ++s) {
+      if (!setup.hand_rect[s]) continue;
+      const cv::Rect mapped = undistorter->MapRect(*setup.hand_rect[s]);
+      if (mapped.empty()) {
+        throw InputError(
+            f.init, std::string("hand_rect.") + (s == 0 ? "right" : "left"),
+            "lies where the lens model of " + f.camera + " cannot be inverted");
+      }
+      setup.hand_rect[s] = mapped;
+    }
+    setup.frames = UndistortedFrames(std::move(setup.frames), undistorter);
+    setup.lens_distortion = lens.coefficients();
   }
   if (f.fps_given) {
     setup.fps = f.fps;
@@ -263,6 +283,7 @@ int Run(const Flags& f) {
   nlohmann::json run = RunJson(summary, options, f.input);
   run["input_fps"] = fps;
   run["input_fps_source"] = setup.fps_source;
+  run["lens_distortion"] = setup.lens_distortion;
   WriteFileAtomic(staged.path() / "run.json", run.dump(2) + "\n");
   if (f.bvh) {
     WriteFileAtomic(staged.path() / "motion.bvh",

@@ -15,6 +15,7 @@ qmocap_test(tracker pf
     chamfer_test.cc
     cost_terms_test.cc
     tracker_test.cc
+    lens_test.cc
   DEPS qmocap_tracker_test_scene qmocap::tracker assimp::assimp nlohmann_json::nlohmann_json
 )
 # The command tests run the built executable.

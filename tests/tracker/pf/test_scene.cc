@@ -6,7 +6,9 @@
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "tracker/model/kinematics.h"
@@ -91,6 +93,25 @@ cv::Mat RenderScene(const Model& model, const Camera& camera, const Pose& pose,
     cv::fillConvexPoly(img, ihull, colours[p], cv::LINE_AA, kShift);
   }
   return img;
+}
+
+cv::Mat ThroughLens(const cv::Mat& pinhole, const Camera& camera,
+                    const LensDistortion& lens) {
+  cv::Mat map_x(pinhole.size(), CV_32F), map_y(pinhole.size(), CV_32F);
+  const Eigen::Matrix3d k_inv = camera.K.inverse();
+  for (int v = 0; v < pinhole.rows; ++v) {
+    for (int u = 0; u < pinhole.cols; ++u) {
+      const Eigen::Vector3d ray = k_inv * Eigen::Vector3d(u, v, 1.0);
+      const std::optional<Eigen::Vector2d> p = lens.Undistort(ray.head<2>());
+      if (!p) throw std::runtime_error("ThroughLens: the lens folds here");
+      const Eigen::Vector3d px = camera.K * Eigen::Vector3d(p->x(), p->y(), 1);
+      map_x.at<float>(v, u) = static_cast<float>(px.x());
+      map_y.at<float>(v, u) = static_cast<float>(px.y());
+    }
+  }
+  cv::Mat out;
+  cv::remap(pinhole, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return out;
 }
 
 Pose TestMotion(int frame) {

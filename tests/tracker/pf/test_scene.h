@@ -12,6 +12,7 @@
 #include "tracker/model/camera.h"
 #include "tracker/model/dof.h"
 #include "tracker/model/model.h"
+#include "tracker/pf/lens.h"
 
 namespace qmocap::pf::testing {
 
@@ -21,6 +22,12 @@ cv::Mat Background(int width, int height, bool clutter, std::uint64_t seed);
 // The model drawn over `background` (BGR), hands skin-coloured.
 cv::Mat RenderScene(const Model& model, const Camera& camera, const Pose& pose,
                     const cv::Mat& background);
+
+// `pinhole` as a camera with `camera`'s K and the lens `lens` would record
+// it: each recorded pixel samples the pinhole image (bilinearly, borders
+// repeated) where its undistorted ray points.
+cv::Mat ThroughLens(const cv::Mat& pinhole, const Camera& camera,
+                    const LensDistortion& lens);
 
 // A smooth two-arm motion used by the tests.
 Pose TestMotion(int frame);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
@@ -27,6 +28,7 @@
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
 #include "tracker/pf/input.h"
+#include "tracker/pf/lens.h"
 #include "tracker/pf/likelihood.h"
 #include "tracker/pf/outputs.h"
 
@@ -473,6 +475,80 @@ TEST_F(TrackCommand, ImageFolderWithCameraAndInit) {
                      " --camera " + (Dir() / "cam2.yaml").string() +
                      " --init " + (Dir() / "init_nan.yaml").string() + kFlags),
             2);
+  EXPECT_FALSE(fs::exists(out_bad));
+}
+
+TEST_F(TrackCommand, LensDistortionIsRemovedBeforeTracking) {
+  const std::string flags = CameraAndInitFlags();  // writes cam2, init2
+  const CameraFile pinhole =
+      LoadCameraFileStrict((Dir() / "cam2.yaml").string());
+  const std::vector<double> k = {-0.3, 0.1, 0.001, -0.001, -0.02};
+  const LensDistortion lens(k, "test");
+  const Camera& cam = pinhole.camera;
+  const fs::path recorded = Dir() / "frames_lens";
+  const fs::path restored = Dir() / "frames_restored";
+  fs::create_directories(recorded);
+  fs::create_directories(restored);
+  const Undistorter undistorter(cam, lens);
+  for (int i = 0; i < 6; ++i) {
+    const cv::Mat frame = cv::imread(FramePath(Seq(), i).string());
+    const cv::Mat through_lens = testing::ThroughLens(frame, cam, lens);
+    cv::Mat back;
+    undistorter.Apply(through_lens, &back);
+    const fs::path name = FramePath(Seq(), i).filename();
+    cv::imwrite((recorded / name).string(), through_lens);
+    cv::imwrite((restored / name).string(), back);
+  }
+  std::ofstream(Dir() / "cam_lens.yaml")
+      << ReadText(Dir() / "cam2.yaml")
+      << "distortion: [-0.3, 0.1, 0.001, -0.001, -0.02]\n";
+  // The right hand's rectangle of init2.yaml, drawn on the recorded frame,
+  // in the undistorted frame.
+  const cv::Rect hand = undistorter.MapRect(cv::Rect(50, 80, 4, 4));
+  std::ofstream(Dir() / "init_restored.yaml")
+      << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 10, "
+         "r_shoulder_rot: 0, r_elbow_flex: 20, l_shoulder_flex: 0, "
+         "l_shoulder_abd: 10, l_shoulder_rot: 0, l_elbow_flex: 20}\n"
+         "hand_rect: {right: ["
+      << hand.x << ", " << hand.y << ", " << hand.width << ", " << hand.height
+      << "]}\n";
+  const std::string init2 = " --init " + (Dir() / "init2.yaml").string();
+
+  // Tracked with the lens given: the same track, bit for bit, as the frames
+  // undistorted beforehand and tracked as a pinhole camera's.
+  const fs::path out_lens = Dir() / "out_lens";
+  const fs::path out_restored = Dir() / "out_restored";
+  const fs::path out_ignored = Dir() / "out_lens_ignored";
+  ASSERT_EQ(
+      RunTrack(recorded.string() + " -o " + out_lens.string() + " --camera " +
+               (Dir() / "cam_lens.yaml").string() + init2 + kFlags),
+      0);
+  ASSERT_EQ(
+      RunTrack(restored.string() + " -o " + out_restored.string() +
+               " --camera " + (Dir() / "cam2.yaml").string() + " --init " +
+               (Dir() / "init_restored.yaml").string() + kFlags),
+      0);
+  EXPECT_EQ(ReadText(out_lens / "estimate.csv"),
+            ReadText(out_restored / "estimate.csv"));
+  auto run = nlohmann::json::parse(ReadText(out_lens / "run.json"));
+  EXPECT_EQ(run["lens_distortion"].get<std::vector<double>>(), k);
+  run = nlohmann::json::parse(ReadText(out_restored / "run.json"));
+  EXPECT_TRUE(run["lens_distortion"].empty());
+  // Without the coefficients the recorded frames give another track.
+  ASSERT_EQ(RunTrack(recorded.string() + " -o " + out_ignored.string() + flags +
+                     kFlags),
+            0);
+  EXPECT_NE(ReadText(out_lens / "estimate.csv"),
+            ReadText(out_ignored / "estimate.csv"));
+
+  // A coefficient list of the wrong length: exit 2, nothing written.
+  std::ofstream(Dir() / "cam_lens_bad.yaml")
+      << ReadText(Dir() / "cam2.yaml") << "distortion: [-0.3, 0.1, 0.001]\n";
+  const fs::path out_bad = Dir() / "out_lens_bad";
+  EXPECT_EQ(
+      RunTrack(recorded.string() + " -o " + out_bad.string() + " --camera " +
+               (Dir() / "cam_lens_bad.yaml").string() + init2 + kFlags),
+      2);
   EXPECT_FALSE(fs::exists(out_bad));
 }
 
