@@ -18,3 +18,15 @@ pose_deg:
 hand_rect:
   right: [228, 380, 10, 10]
   left: [402, 380, 10, 10]
+# Optional: joint centres in pixels of the first frame, any of {r,l}_shoulder,
+# _elbow, _wrist, _hand_tip. With a camera file that gives no pose
+# (camera_from_world, look_at) the camera is placed from them (at least 4);
+# otherwise they check its pose. These are where camera.yaml sees the pose
+# above.
+# joints_px:
+#   r_shoulder: [275.7, 206.7]
+#   r_elbow: [265.0, 268.9]
+#   r_wrist: [254.1, 325.4]
+#   l_shoulder: [363.3, 206.7]
+#   l_elbow: [374.0, 268.9]
+#   l_wrist: [384.9, 325.4]

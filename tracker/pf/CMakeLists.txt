@@ -1,5 +1,6 @@
 qmocap_library(tracker
   SOURCES
+    camera_pose.cc
     chamfer.cc
     colour_cost.cc
     config.cc

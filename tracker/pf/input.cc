@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <system_error>
 
+#include "tracker/model/kinematics.h"
 #include "tracker/model/model_io.h"
 #include "tracker/model/sequence.h"
 #include "tracker/model/yaml_util.h"
@@ -251,6 +252,23 @@ InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
                 "needs at least one of 'right' or 'left': [x, y, w, h]");
     }
   }
+  {
+    YamlMap joints = root.Map("joints_px");
+    for (Side s : kSides) {
+      for (int j = 0; j < kJointsPerArm; ++j) {
+        const std::string key = JointPixelName(s, j);
+        const auto v = joints.OptionalDoubles(key, 2);
+        if (!v) continue;
+        const Eigen::Vector2d px((*v)[0], (*v)[1]);
+        if (!camera.InImage(px)) {
+          joints.Fail(key, "lies outside the " + std::to_string(camera.width) +
+                               "x" + std::to_string(camera.height) + " image");
+        }
+        init.joints_px.push_back({s, j, px});
+      }
+    }
+    joints.CheckNoUnknownKeys();
+  }
   root.CheckNoUnknownKeys();
   return init;
 }
@@ -276,9 +294,7 @@ CameraFile LoadCameraFileStrict(const std::string& path) {
       if (!map.Has(key)) map.Fail(key, "is required (or give K)");
     }
   }
-  if (!map.Has("camera_from_world") && !map.Has("look_at")) {
-    map.Fail("camera_from_world", "is required (or give look_at)");
-  }
+  file.has_pose = map.Has("camera_from_world") || map.Has("look_at");
   file.camera = ParseCamera(map);
   file.camera.Check(path);
   return file;

@@ -16,6 +16,7 @@
 #include "tracker/model/camera.h"
 #include "tracker/model/dof.h"
 #include "tracker/model/error.h"
+#include "tracker/pf/camera_pose.h"
 
 namespace qmocap::pf {
 
@@ -66,17 +67,25 @@ struct InitSpec {
   // Image rectangle (x, y, width, height in pixels) of each hand for its
   // reference colour histogram; a hand without one uses the other's.
   std::array<std::optional<cv::Rect>, 2> hand_rect;
+  // Image positions of arm joints in frame 0 (`joints_px`), for placing the
+  // camera (camera_pose.h) or checking its pose; empty when not given.
+  std::vector<JointPixel> joints_px;
 };
 
 InitSpec LoadInitFile(const std::string& path, const Camera& camera);
 
-// A camera file for real video: every intrinsic and extrinsic field required
-// (width, height, K or fx/fy/cx/cy, camera_from_world or look_at), finite,
+// A camera file for real video: every intrinsic field required (width,
+// height, K or fx/fy/cx/cy), the pose (camera_from_world or look_at) unless
+// it is to be found from the init file's joints, all finite,
 // and optionally the lens's `distortion` coefficients (lens.h: 4, 5, 8 or
 // 12 numbers in OpenCV's order).
+// Without camera_from_world and look_at, `camera` has the default camera's
+// pose and `has_pose` is false: the caller must place it (from the init
+// file's joints_px) or refuse the file.
 struct CameraFile {
   Camera camera;
   std::vector<double> distortion;  // empty when the file gives none
+  bool has_pose = true;
 };
 CameraFile LoadCameraFileStrict(const std::string& path);
 

@@ -125,21 +125,26 @@ void Undistorter::Apply(const cv::Mat& distorted, cv::Mat* undistorted) const {
             cv::BORDER_REPLICATE);
 }
 
+std::optional<Eigen::Vector2d> Undistorter::MapPoint(
+    const Eigen::Vector2d& px) const {
+  const Eigen::Vector3d ray =
+      camera_.K.inverse() * Eigen::Vector3d(px.x(), px.y(), 1.0);
+  const auto p = lens_.Undistort(ray.head<2>() / ray.z());
+  if (!p) return std::nullopt;
+  const Eigen::Vector3d h = camera_.K * Eigen::Vector3d(p->x(), p->y(), 1.0);
+  return Eigen::Vector2d(h.x() / h.z(), h.y() / h.z());
+}
+
 cv::Rect Undistorter::MapRect(const cv::Rect& r) const {
   if (r.width <= 0 || r.height <= 0) return {};
-  const Eigen::Matrix3d k_inv = camera_.K.inverse();
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   const auto add = [&](double u, double v) {
-    const Eigen::Vector3d ray = k_inv * Eigen::Vector3d(u, v, 1.0);
-    const auto p = lens_.Undistort(ray.head<2>() / ray.z());
+    const auto p = MapPoint(Eigen::Vector2d(u, v));
     if (!p) return;
-    const Eigen::Vector3d px = camera_.K * Eigen::Vector3d(p->x(), p->y(), 1.0);
-    const double pu = px.x() / px.z();
-    const double pv = px.y() / px.z();
-    x0 = std::min(x0, pu);
-    y0 = std::min(y0, pv);
-    x1 = std::max(x1, pu);
-    y1 = std::max(y1, pv);
+    x0 = std::min(x0, p->x());
+    y0 = std::min(y0, p->y());
+    x1 = std::max(x1, p->x());
+    y1 = std::max(y1, p->y());
   };
   const int right = r.x + r.width - 1;
   const int bottom = r.y + r.height - 1;

@@ -73,6 +73,9 @@ class Undistorter {
   // distorted image's rectangle `r` (its border sampled every pixel),
   // clipped to the image; empty when none of it maps inside.
   cv::Rect MapRect(const cv::Rect& r) const;
+  // Where the distorted image's point `px` is in the undistorted image;
+  // nullopt where the lens model cannot be inverted.
+  std::optional<Eigen::Vector2d> MapPoint(const Eigen::Vector2d& px) const;
 
  private:
   Camera camera_;

@@ -43,6 +43,12 @@ struct TrackSetup {
   // The lens distortion removed from `frames` before they got here (lens.h;
   // empty: none), for run.json.
   std::vector<double> lens_distortion;
+  // Where the camera's pose came from: "sequence.yaml", "camera file" or
+  // "joints_px" (placed from the init file's joints, camera_pose.h), and how
+  // far the init file's joints of frame 0 are from the pose's projection of
+  // them (RMS, pixels) when it gives any. For run.json.
+  std::string camera_pose_source = "camera file";
+  std::optional<double> joints_rms_px;
 };
 
 struct TrackRunOptions {

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
@@ -25,6 +27,7 @@
 #include "tracker/model/sequence.h"
 #include "tracker/model/threads.h"
 #include "tracker/model/version.h"
+#include "tracker/pf/camera_pose.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
 #include "tracker/pf/input.h"
@@ -99,6 +102,7 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
   setup.camera = info.camera;
   setup.fps = info.fps;
   setup.fps_source = "sequence.yaml";
+  setup.camera_pose_source = "sequence.yaml";
   // The manual initialisation of section V, taken from the ground truth:
   // frame 0 of groundtruth.csv and nothing else of it.
   const fs::path gt = dir / "groundtruth.csv";
@@ -110,6 +114,84 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
   setup.frames = OpenSequenceFrames(dir, info.frame_count, info.camera.width,
                                     info.camera.height);
   return setup;
+}
+
+// The camera the frames were tracked with, for run.json.
+nlohmann::json CameraJson(const Camera& c, const std::string& pose_source) {
+  nlohmann::json k = nlohmann::json::array();
+  nlohmann::json r = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    k.push_back({c.K(i, 0), c.K(i, 1), c.K(i, 2)});
+    const Eigen::Matrix3d& rot = c.camera_from_world.linear();
+    r.push_back({rot(i, 0), rot(i, 1), rot(i, 2)});
+  }
+  const Eigen::Vector3d& t = c.camera_from_world.translation();
+  return {{"width", c.width},
+          {"height", c.height},
+          {"K", k},
+          {"camera_from_world",
+           {{"rotation", r}, {"translation", {t.x(), t.y(), t.z()}}}},
+          {"pose_source", pose_source}};
+}
+
+// With the init file's joints of frame 0: places the camera from them when
+// the camera file gives no pose, otherwise says how well its pose fits them.
+void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
+                        const Flags& f, TrackSetup* setup) {
+  const int n = static_cast<int>(init.joints_px.size());
+  if (camera_has_pose) {
+    const Kinematics kin = ForwardKinematics(setup->model, setup->initial);
+    double sum2 = 0.0;
+    for (const JointPixel& j : init.joints_px) {
+      const auto uv = setup->camera.Project(
+          JointOf(kin.arms[static_cast<int>(j.side)], j.joint));
+      sum2 += uv ? (*uv - j.px).squaredNorm() : 1e12;
+    }
+    setup->joints_rms_px = std::sqrt(sum2 / n);
+    if (!f.quiet) {
+      std::fprintf(stderr,
+                   "qmocap-track: note: the camera pose of %s puts the %d "
+                   "joints of %s %.1f px (RMS) from where frame 0 has them\n",
+                   f.camera.c_str(), n, f.init.c_str(), *setup->joints_rms_px);
+    }
+    return;
+  }
+  const CameraPoseFit fit =
+      FitCameraPose(setup->model, setup->initial, setup->camera, init.joints_px,
+                    f.init, "joints_px");
+  const JointPixel& worst = init.joints_px[fit.worst];
+  const double limit = std::max(
+      10.0, 0.03 * std::hypot(setup->camera.width, setup->camera.height));
+  if (fit.rms_px > limit) {
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+                  "do not fit the model at the init pose: the best camera "
+                  "pose leaves %.1f px RMS (%s %.1f px off; at most %.0f px "
+                  "accepted); check the joints, the pose and --model",
+                  fit.rms_px, JointPixelName(worst.side, worst.joint).c_str(),
+                  fit.max_px, limit);
+    throw InputError(f.init, "joints_px", msg);
+  }
+  setup->camera.camera_from_world = fit.camera_from_world;
+  setup->camera_pose_source = "joints_px";
+  setup->joints_rms_px = fit.rms_px;
+  if (!f.quiet) {
+    const Eigen::Vector3d eye = setup->camera.CentreInWorld();
+    std::fprintf(stderr,
+                 "qmocap-track: placed the camera from %d joints of frame 0: "
+                 "eye at (%.2f, %.2f, %.2f) m in the body frame, %.1f px RMS "
+                 "(largest: %s, %.1f px)\n",
+                 n, eye.x(), eye.y(), eye.z(), fit.rms_px,
+                 JointPixelName(worst.side, worst.joint).c_str(), fit.max_px);
+    if (fit.runner_up_rms_px < 2.0 * fit.rms_px + 2.0) {
+      std::fprintf(stderr,
+                   "qmocap-track: warning: another camera pose fits the "
+                   "joints nearly as well (%.1f px RMS); check the overlay "
+                   "(--overlay), and give more joints or the pose "
+                   "(camera_from_world, look_at) if it is wrong\n",
+                   fit.runner_up_rms_px);
+    }
+  }
 }
 
 TrackSetup SetupFromVideo(const Flags& f) {
@@ -127,9 +209,44 @@ TrackSetup SetupFromVideo(const Flags& f) {
   const LensDistortion lens(camera_file.distortion, f.camera);
   setup.model = f.model.empty() ? Model{} : LoadModelFile(f.model);
   setup.model.Check(f.model.empty() ? "model" : f.model);
-  const InitSpec init = LoadInitFile(f.init, setup.camera);
+  InitSpec init = LoadInitFile(f.init, setup.camera);
+  if (!camera_file.has_pose && init.joints_px.empty()) {
+    throw InputError(f.camera, "camera_from_world",
+                     "is required (or give look_at, or joints_px in " + f.init +
+                         " to place the camera from frame 0)");
+  }
   setup.initial = init.pose;
   setup.hand_rect = init.hand_rect;
+  std::shared_ptr<const Undistorter> undistorter;
+  if (!lens.IsIdentity()) {
+    // Everything after this sees the pinhole image of the camera's K; the
+    // hand rectangles and joints were marked on the frames as recorded.
+    undistorter = std::make_shared<const Undistorter>(setup.camera, lens);
+    const std::string cannot =
+        "lies where the lens model of " + f.camera + " cannot be inverted";
+    for (int s = 0; s < 2; ++s) {
+      if (!setup.hand_rect[s]) continue;
+      const cv::Rect mapped = undistorter->MapRect(*setup.hand_rect[s]);
+      if (mapped.empty()) {
+        throw InputError(
+            f.init, std::string("hand_rect.") + (s == 0 ? "right" : "left"),
+            cannot);
+      }
+      setup.hand_rect[s] = mapped;
+    }
+    for (JointPixel& j : init.joints_px) {
+      const auto mapped = undistorter->MapPoint(j.px);
+      if (!mapped) {
+        throw InputError(f.init, "joints_px." + JointPixelName(j.side, j.joint),
+                         cannot);
+      }
+      j.px = *mapped;
+    }
+    setup.lens_distortion = lens.coefficients();
+  }
+  if (!init.joints_px.empty()) {
+    PlaceOrCheckCamera(init, camera_file.has_pose, f, &setup);
+  }
   std::error_code ec;
   if (fs::is_directory(f.input, ec)) {
     setup.frames =
@@ -137,22 +254,8 @@ TrackSetup SetupFromVideo(const Flags& f) {
   } else {
     setup.frames = OpenVideo(f.input, setup.camera.width, setup.camera.height);
   }
-  if (!lens.IsIdentity()) {
-    // Everything after this sees the pinhole image of the camera's K; the
-    // hand rectangles were drawn on the frames as recorded.
-    auto undistorter = std::make_shared<const Undistorter>(setup.camera, lens);
-    for (int s = 0; s < 2; ++s) {
-      if (!setup.hand_rect[s]) continue;
-      const cv::Rect mapped = undistorter->MapRect(*setup.hand_rect[s]);
-      if (mapped.empty()) {
-        throw InputError(
-            f.init, std::string("hand_rect.") + (s == 0 ? "right" : "left"),
-            "lies where the lens model of " + f.camera + " cannot be inverted");
-      }
-      setup.hand_rect[s] = mapped;
-    }
+  if (undistorter) {
     setup.frames = UndistortedFrames(std::move(setup.frames), undistorter);
-    setup.lens_distortion = lens.coefficients();
   }
   if (f.fps_given) {
     setup.fps = f.fps;
@@ -284,6 +387,9 @@ int Run(const Flags& f) {
   run["input_fps"] = fps;
   run["input_fps_source"] = setup.fps_source;
   run["lens_distortion"] = setup.lens_distortion;
+  run["camera"] = CameraJson(setup.camera, setup.camera_pose_source);
+  if (setup.joints_rms_px)
+    run["camera"]["joints_rms_px"] = *setup.joints_rms_px;
   WriteFileAtomic(staged.path() / "run.json", run.dump(2) + "\n");
   if (f.bvh) {
     WriteFileAtomic(staged.path() / "motion.bvh",

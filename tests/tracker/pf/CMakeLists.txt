@@ -16,6 +16,7 @@ qmocap_test(tracker pf
     cost_terms_test.cc
     tracker_test.cc
     lens_test.cc
+    camera_pose_test.cc
   DEPS qmocap_tracker_test_scene qmocap::tracker assimp::assimp nlohmann_json::nlohmann_json
 )
 # The command tests run the built executable.

@@ -22,9 +22,11 @@
 
 #include "tests/tracker/pf/test_scene.h"
 #include "tracker/model/error.h"
+#include "tracker/model/kinematics.h"
 #include "tracker/model/pose_csv.h"
 #include "tracker/model/sequence.h"
 #include "tracker/model/threads.h"
+#include "tracker/pf/camera_pose.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
 #include "tracker/pf/input.h"
@@ -552,6 +554,115 @@ TEST_F(TrackCommand, LensDistortionIsRemovedBeforeTracking) {
   EXPECT_FALSE(fs::exists(out_bad));
 }
 
+TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
+  const std::string flags = CameraAndInitFlags();  // writes cam2, init2
+  const Camera placed =
+      LoadCameraFileStrict((Dir() / "cam2.yaml").string()).camera;
+  std::ofstream(Dir() / "cam_intrinsics.yaml")
+      << "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], "
+         "[0, 0, 1]]\n";
+  // init2.yaml's pose and hand, and where cam2.yaml sees its joints.
+  Pose pose;
+  pose << 0, 10 * kDeg, 0, 20 * kDeg, 0, 10 * kDeg, 0, 20 * kDeg;
+  const Kinematics kin = ForwardKinematics(Model{}, pose);
+  const auto write_init = [&](const std::string& name,
+                              const std::string& joints) {
+    std::ofstream(Dir() / name)
+        << ReadText(Dir() / "init2.yaml") << "joints_px: {" << joints << "}\n";
+    return " --init " + (Dir() / name).string();
+  };
+  std::ostringstream exact;
+  exact.precision(17);
+  for (Side s : kSides) {
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector2d uv =
+          *placed.Project(JointOf(kin.arms[static_cast<int>(s)], j));
+      exact << (exact.tellp() > 0 ? ", " : "") << JointPixelName(s, j) << ": ["
+            << uv.x() << ", " << uv.y() << "]";
+    }
+  }
+  const std::string joints_init = write_init("init_joints.yaml", exact.str());
+  const std::string intrinsics =
+      " --camera " + (Dir() / "cam_intrinsics.yaml").string();
+
+  // No pose in the camera file: placed from the joints, where cam2.yaml is,
+  // and the same track as with cam2.yaml.
+  const fs::path out = Dir() / "out_placed";
+  ASSERT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out.string() +
+                     intrinsics + joints_init + kFlags),
+            0);
+  auto run = nlohmann::json::parse(ReadText(out / "run.json"));
+  EXPECT_EQ(run["camera"]["pose_source"], "joints_px");
+  EXPECT_LT(run["camera"]["joints_rms_px"].get<double>(), 1e-4);
+  const auto t = run["camera"]["camera_from_world"]["translation"]
+                     .get<std::vector<double>>();
+  ASSERT_EQ(t.size(), 3u);
+  const auto r = run["camera"]["camera_from_world"]["rotation"]
+                     .get<std::vector<std::vector<double>>>();
+  ASSERT_EQ(r.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(t[i], placed.camera_from_world.translation()[i], 1e-6);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(r[i][j], placed.camera_from_world.linear()(i, j), 1e-6);
+    }
+  }
+  const fs::path out_given = Dir() / "out_placed_given";
+  ASSERT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out_given.string() +
+                     flags + kFlags),
+            0);
+  const PoseTable a = ReadPoseCsv((out / "estimate.csv").string());
+  const PoseTable b = ReadPoseCsv((out_given / "estimate.csv").string());
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  // The cameras differ by rounding, which the filter's resampling can
+  // amplify, so the tracks agree closely rather than bit for bit.
+  double diff = 0.0;
+  for (std::size_t k = 0; k < a.poses.size(); ++k) {
+    diff += (a.poses[k] - b.poses[k]).cwiseAbs().mean();
+  }
+  // Measured: 0.26 deg on average.
+  EXPECT_LT(diff / a.poses.size(), 1.0 * kDeg);
+  run = nlohmann::json::parse(ReadText(out_given / "run.json"));
+  EXPECT_EQ(run["camera"]["pose_source"], "camera file");
+  EXPECT_FALSE(run["camera"].contains("joints_rms_px"));
+
+  // With a pose in the camera file the joints only check it.
+  const fs::path out_check = Dir() / "out_placed_check";
+  ASSERT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out_check.string() +
+                     " --camera " + (Dir() / "cam2.yaml").string() +
+                     joints_init + kFlags),
+            0);
+  run = nlohmann::json::parse(ReadText(out_check / "run.json"));
+  EXPECT_EQ(run["camera"]["pose_source"], "camera file");
+  EXPECT_LT(run["camera"]["joints_rms_px"].get<double>(), 1e-6);
+
+  // Refused, exit 2 and nothing written: no pose and no joints; joints that
+  // no camera pose fits; an unknown joint; a joint outside the image; too
+  // few joints.
+  const fs::path bad = Dir() / "out_placed_bad";
+  const std::string frames =
+      (Seq() / "frames").string() + " -o " + bad.string() + intrinsics + kFlags;
+  EXPECT_EQ(RunTrack(frames + " --init " + (Dir() / "init2.yaml").string()), 2);
+  EXPECT_EQ(RunTrack(frames + write_init("init_j1.yaml",
+                                         "r_shoulder: [5, 5], r_elbow: [150, "
+                                         "8], r_wrist: [20, 110], l_shoulder: "
+                                         "[80, 60], l_elbow: [82, 61], "
+                                         "l_wrist: [150, 115]")),
+            2);
+  EXPECT_EQ(RunTrack(frames + write_init("init_j2.yaml",
+                                         exact.str() + ", r_knee: [5, 5]")),
+            2);
+  EXPECT_EQ(RunTrack(frames + write_init("init_j3.yaml",
+                                         "r_shoulder: [500, 5], r_elbow: [50, "
+                                         "50], r_wrist: [60, 60], l_wrist: "
+                                         "[70, 50]")),
+            2);
+  EXPECT_EQ(RunTrack(frames + write_init("init_j4.yaml",
+                                         "r_shoulder: [50, 40], r_elbow: [50, "
+                                         "50], r_wrist: [60, 60]")),
+            2);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
 // The "Frame Time:" line of a BVH file, in seconds.
 double BvhFrameTime(const fs::path& bvh) {
   const std::string text = ReadText(bvh);
@@ -669,6 +780,39 @@ TEST(Init, MissingAndNanFieldsAreNamed) {
       << "width: 160\nheight: 120\nfx: .nan\nfy: 1\ncx: 1\ncy: 1\n"
          "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0]}\n";
   EXPECT_THROW(LoadCameraFileStrict((dir / "cam.yaml").string()), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(Init, ShippedExamplesLoadAndTheirJointsPlaceTheCamera) {
+  const std::string examples =
+      std::string(QMOCAP_SOURCE_DIR) + "/scenes/examples/";
+  const CameraFile camera = LoadCameraFileStrict(examples + "camera.yaml");
+  EXPECT_TRUE(camera.has_pose);
+  EXPECT_TRUE(camera.distortion.empty());
+  const InitSpec init = LoadInitFile(examples + "init.yaml", camera.camera);
+  EXPECT_TRUE(init.joints_px.empty());
+  // The commented-out joints_px of init.yaml, uncommented, place the camera
+  // where camera.yaml's look_at has it.
+  const fs::path dir = TempDir("examples");
+  std::string text = ReadText(examples + "init.yaml");
+  const std::size_t at = text.find("# joints_px:");
+  ASSERT_NE(at, std::string::npos);
+  std::string joints = text.substr(at);
+  for (std::size_t p = 0; (p = joints.find("# ", p)) != std::string::npos;) {
+    joints.erase(p, 2);
+  }
+  std::ofstream(dir / "init.yaml") << text.substr(0, at) << joints;
+  const InitSpec with_joints =
+      LoadInitFile((dir / "init.yaml").string(), camera.camera);
+  ASSERT_EQ(with_joints.joints_px.size(), 6u);
+  const CameraPoseFit fit =
+      FitCameraPose(Model{}, with_joints.pose, camera.camera,
+                    with_joints.joints_px, "init.yaml", "joints_px");
+  EXPECT_LT(fit.rms_px, 0.1);  // the joints are rounded to 0.1 px
+  const Eigen::Vector3d eye = -(fit.camera_from_world.linear().transpose() *
+                                fit.camera_from_world.translation());
+  // Measured: 0.014 m off, from the rounding alone.
+  EXPECT_LT((eye - camera.camera.CentreInWorld()).norm(), 0.05);
   fs::remove_all(dir);
 }
 
