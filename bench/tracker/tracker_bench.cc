@@ -2,7 +2,8 @@
 // tests' scene renderer:
 //   BM_ParticleCost      one particle: FK + projection + hidden lines + edge
 //                        sampling + colour + priors, one core (_NoCapArcs:
-//                        the outline without the cap arcs);
+//                        the outline without the cap arcs; _NoHiddenLines:
+//                        without hidden-line removal);
 //   BM_Features          the per-frame image features;
 //   BM_ChamferDt/O/I     the DT of all edges of one frame, whole image, one
 //                        core; O: with orientation (the default); I: the
@@ -105,6 +106,15 @@ void BM_ParticleCost_NoCapArcs(benchmark::State& state) {
   RunParticleCost(state, options);
 }
 BENCHMARK(BM_ParticleCost_NoCapArcs);
+
+// The same without hidden-line removal (every outline piece sampled), for
+// how much of the particle's time the rest of it takes.
+void BM_ParticleCost_NoHiddenLines(benchmark::State& state) {
+  LikelihoodOptions options = Get().config.likelihood;
+  options.projection.hidden_lines = false;
+  RunParticleCost(state, options);
+}
+BENCHMARK(BM_ParticleCost_NoHiddenLines);
 
 void BM_Features(benchmark::State& state) {
   const Fixture& f = Get();
