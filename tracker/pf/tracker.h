@@ -48,6 +48,11 @@ struct TrackSetup {
   // far the init file's joints of frame 0 are from the pose's projection of
   // them (RMS, pixels) when it gives any. For run.json.
   std::string camera_pose_source = "camera file";
+  // Where the initial pose and hand rectangles came from ("groundtruth.csv",
+  // frame 0 of a sequence's, or "init file") and the body model from
+  // ("sequence.yaml", "--model" or "default"). For run.json.
+  std::string init_source = "init file";
+  std::string model_source = "sequence.yaml";
   std::optional<double> joints_rms_px;
 };
 

@@ -90,32 +90,6 @@ class LimitedFrames : public FrameSource {
   int read_ = 0;
 };
 
-TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
-  if (f.fps_given) {
-    throw InputError(dir.string(), "--fps",
-                     "a sequence folder's frame rate is the fps of its "
-                     "sequence.yaml; --fps is for videos and image folders");
-  }
-  const SequenceInfo info = ReadSequenceInfo(dir);
-  TrackSetup setup;
-  setup.model = info.model;
-  setup.camera = info.camera;
-  setup.fps = info.fps;
-  setup.fps_source = "sequence.yaml";
-  setup.camera_pose_source = "sequence.yaml";
-  // The manual initialisation of section V, taken from the ground truth:
-  // frame 0 of groundtruth.csv and nothing else of it.
-  const fs::path gt = dir / "groundtruth.csv";
-  const PoseTable table = ReadPoseCsv(gt.string());
-  if (table.frames.empty() || table.frames[0] != 0) {
-    throw InputError(gt.string(), "frame", "needs a row for frame 0");
-  }
-  setup.initial = table.poses[0];
-  setup.frames = OpenSequenceFrames(dir, info.frame_count, info.camera.width,
-                                    info.camera.height);
-  return setup;
-}
-
 // The camera the frames were tracked with, for run.json.
 nlohmann::json CameraJson(const Camera& c, const std::string& pose_source) {
   nlohmann::json k = nlohmann::json::array();
@@ -194,6 +168,54 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
   }
 }
 
+TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
+  if (f.fps_given) {
+    throw InputError(dir.string(), "--fps",
+                     "a sequence folder's frame rate is the fps of its "
+                     "sequence.yaml; --fps is for videos and image folders");
+  }
+  if (!f.camera.empty()) {
+    throw InputError(dir.string(), "--camera",
+                     "a sequence folder's camera is the camera of its "
+                     "sequence.yaml; --camera is for videos and image folders");
+  }
+  const SequenceInfo info = ReadSequenceInfo(dir);
+  TrackSetup setup;
+  // --model replaces the dimensions the sequence was rendered with (to
+  // measure how a wrong body model tracks).
+  setup.model = f.model.empty() ? info.model : LoadModelFile(f.model);
+  if (!f.model.empty()) {
+    setup.model.Check(f.model);
+    setup.model_source = "--model";
+  }
+  setup.camera = info.camera;
+  setup.fps = info.fps;
+  setup.fps_source = "sequence.yaml";
+  setup.camera_pose_source = "sequence.yaml";
+  if (!f.init.empty()) {
+    // A manual initialisation instead of the ground truth's (to measure how
+    // an imprecise one tracks); groundtruth.csv is then not read at all.
+    const InitSpec init = LoadInitFile(f.init, setup.camera);
+    setup.initial = init.pose;
+    setup.hand_rect = init.hand_rect;
+    setup.init_source = "init file";
+    if (!init.joints_px.empty()) PlaceOrCheckCamera(init, true, f, &setup);
+  } else {
+    // The manual initialisation of section V, taken from the ground truth:
+    // frame 0 of groundtruth.csv and nothing else of it.
+    const fs::path gt = dir / "groundtruth.csv";
+    const PoseTable table = ReadPoseCsv(gt.string());
+    if (table.frames.empty() || table.frames[0] != 0) {
+      throw InputError(gt.string(), "frame", "needs a row for frame 0");
+    }
+    setup.initial = table.poses[0];
+    setup.init_source = "groundtruth.csv";
+  }
+  setup.frames = OpenSequenceFrames(dir, info.frame_count, info.camera.width,
+                                    info.camera.height);
+  return setup;
+}
+
 TrackSetup SetupFromVideo(const Flags& f) {
   if (f.camera.empty()) {
     throw InputError(f.input, "--camera",
@@ -209,6 +231,8 @@ TrackSetup SetupFromVideo(const Flags& f) {
   const LensDistortion lens(camera_file.distortion, f.camera);
   setup.model = f.model.empty() ? Model{} : LoadModelFile(f.model);
   setup.model.Check(f.model.empty() ? "model" : f.model);
+  setup.model_source = f.model.empty() ? "default" : "--model";
+  setup.init_source = "init file";
   InitSpec init = LoadInitFile(f.init, setup.camera);
   if (!camera_file.has_pose && init.joints_px.empty()) {
     throw InputError(f.camera, "camera_from_world",
@@ -388,6 +412,8 @@ int Run(const Flags& f) {
   run["input_fps_source"] = setup.fps_source;
   run["lens_distortion"] = setup.lens_distortion;
   run["camera"] = CameraJson(setup.camera, setup.camera_pose_source);
+  run["init_source"] = setup.init_source;
+  run["model_source"] = setup.model_source;
   if (setup.joints_rms_px)
     run["camera"]["joints_rms_px"] = *setup.joints_rms_px;
   WriteFileAtomic(staged.path() / "run.json", run.dump(2) + "\n");
@@ -442,9 +468,11 @@ int main(int argc, char** argv) {
   app.add_option("--camera", f.camera,
                  "camera.yaml for a video or image folder");
   app.add_option("--model", f.model,
-                 "model.yaml (default: the standard adult)");
+                 "model.yaml (default: the standard adult; for a sequence "
+                 "folder, replaces the model it was rendered with)");
   app.add_option("--init", f.init,
-                 "init.yaml: first-frame pose and hand rectangle");
+                 "init.yaml: first-frame pose and hand rectangle (for a "
+                 "sequence folder, instead of frame 0 of groundtruth.csv)");
   app.add_option("--frames", f.frames, "track at most this many frames");
   auto* fps = app.add_option(
       "--fps", f.fps,

@@ -5,6 +5,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
@@ -23,6 +24,7 @@
 #include "tests/tracker/pf/test_scene.h"
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
+#include "tracker/model/model_io.h"
 #include "tracker/model/pose_csv.h"
 #include "tracker/model/sequence.h"
 #include "tracker/model/threads.h"
@@ -345,6 +347,67 @@ TEST_F(TrackCommand, MonocularOnlyFrameZeroOfTheGroundTruthIsRead) {
   const std::string ea = ReadText(a / "estimate.csv");
   EXPECT_FALSE(ea.empty());
   EXPECT_EQ(ea, ReadText(b / "estimate.csv"));
+}
+
+TEST_F(TrackCommand, InitAndModelFilesReplaceTheSequencesOwn) {
+  // The ground truth's frame 0 and the hand rectangles the tracker took from
+  // it, written as an init file: the same track, bit for bit, with
+  // groundtruth.csv gone.
+  const fs::path ref = Dir() / "out_init_ref";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + ref.string() + kFlags), 0);
+  auto run = nlohmann::json::parse(ReadText(ref / "run.json"));
+  EXPECT_EQ(run["init_source"], "groundtruth.csv");
+  EXPECT_EQ(run["model_source"], "sequence.yaml");
+  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
+  std::ostringstream init;
+  init.precision(17);
+  init << "pose:\n";
+  for (int d = 0; d < kNumDofs; ++d) {
+    init << "  " << kDofNames[d] << ": " << gt.poses[0][d] << "\n";
+  }
+  init << "hand_rect:\n";
+  for (const char* side : {"right", "left"}) {
+    const auto r = run["hand_rect"][side].get<std::vector<int>>();
+    init << "  " << side << ": [" << r[0] << ", " << r[1] << ", " << r[2]
+         << ", " << r[3] << "]\n";
+  }
+  std::ofstream(Dir() / "init_seq.yaml") << init.str();
+  const fs::path no_gt = Copy("seq_no_gt");
+  fs::remove(no_gt / "groundtruth.csv");
+  const fs::path out = Dir() / "out_init_file";
+  ASSERT_EQ(RunTrack(no_gt.string() + " -o " + out.string() + " --init " +
+                     (Dir() / "init_seq.yaml").string() + kFlags),
+            0);
+  EXPECT_EQ(ReadText(out / "estimate.csv"), ReadText(ref / "estimate.csv"));
+  run = nlohmann::json::parse(ReadText(out / "run.json"));
+  EXPECT_EQ(run["init_source"], "init file");
+  // Without --init that copy has no initial pose.
+  EXPECT_EQ(RunTrack(no_gt.string() + " -o " + (Dir() / "out_no_gt").string() +
+                     kFlags),
+            2);
+
+  // A model with 20 % longer forearms tracks differently, and says so.
+  Model longer;
+  for (ArmDims& arm : longer.arms) arm.forearm.length *= 1.2;
+  YAML::Emitter model_yaml;
+  EmitModel(longer, &model_yaml);
+  std::ofstream(Dir() / "model_long.yaml") << model_yaml.c_str() << "\n";
+  const fs::path out_model = Dir() / "out_model_long";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + out_model.string() + " --model " +
+               (Dir() / "model_long.yaml").string() + kFlags),
+      0);
+  run = nlohmann::json::parse(ReadText(out_model / "run.json"));
+  EXPECT_EQ(run["model_source"], "--model");
+  EXPECT_NE(ReadText(out_model / "estimate.csv"),
+            ReadText(ref / "estimate.csv"));
+
+  // A sequence's camera is its own.
+  const fs::path bad = Dir() / "out_seq_camera";
+  EXPECT_EQ(RunTrack(Seq().string() + " -o " + bad.string() + kFlags +
+                     CameraAndInitFlags()),
+            2);
+  EXPECT_FALSE(fs::exists(bad));
 }
 
 TEST_F(TrackCommand, BadFlagsAndInputExitTwoWithoutOutput) {
