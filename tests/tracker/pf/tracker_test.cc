@@ -854,6 +854,21 @@ TEST(Init, ShippedExamplesLoadAndTheirJointsPlaceTheCamera) {
   EXPECT_TRUE(camera.distortion.empty());
   const InitSpec init = LoadInitFile(examples + "init.yaml", camera.camera);
   EXPECT_TRUE(init.joints_px.empty());
+  // model.yaml writes out the default model.
+  const Model model = LoadModelFile(examples + "model.yaml");
+  const Model standard;
+  EXPECT_EQ(model.shoulder_half_width, standard.shoulder_half_width);
+  for (PartId p : {PartId::kTorso, PartId::kHead, PartId::kRUpperArm,
+                   PartId::kRForearm, PartId::kRHand, PartId::kLUpperArm,
+                   PartId::kLForearm, PartId::kLHand}) {
+    const PartShape a = model.Shapes()[Index(p)];
+    const PartShape b = standard.Shapes()[Index(p)];
+    EXPECT_EQ(a.type, b.type) << Index(p);
+    EXPECT_EQ(a.dims.length, b.dims.length) << Index(p);
+    EXPECT_EQ(a.dims.radius0, b.dims.radius0) << Index(p);
+    EXPECT_EQ(a.dims.radius1, b.dims.radius1) << Index(p);
+    EXPECT_EQ(a.dims.aspect, b.dims.aspect) << Index(p);
+  }
   // The commented-out joints_px of init.yaml, uncommented, place the camera
   // where camera.yaml's look_at has it.
   const fs::path dir = TempDir("examples");
