@@ -101,16 +101,18 @@ void DrawContours(const ProjectedModel& projection, cv::Mat* bgr,
 }
 
 OverlayWriter::OverlayWriter(const std::filesystem::path& out_dir, double fps,
-                             int width, int height)
+                             int width, int height, bool images)
     : dir_(out_dir) {
   const std::filesystem::path video = out_dir / "overlay.mp4";
   bool ok = false;
-  try {
-    ok = writer_.open(video.string(),
-                      cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                      fps > 0 ? fps : 15.0, cv::Size(width, height), true);
-  } catch (const cv::Exception&) {
-    ok = false;
+  if (!images) {
+    try {
+      ok = writer_.open(video.string(),
+                        cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                        fps > 0 ? fps : 15.0, cv::Size(width, height), true);
+    } catch (const cv::Exception&) {
+      ok = false;
+    }
   }
   if (ok && writer_.isOpened()) {
     target_ = "overlay.mp4";

@@ -30,11 +30,11 @@ void DrawContours(const ProjectedModel& projection, cv::Mat* bgr,
                   const Eigen::Vector2d& scale = Eigen::Vector2d::Ones());
 
 // Overlay sink: overlay.mp4 through cv::VideoWriter when an encoder opens,
-// otherwise overlay/000000.png ...
+// otherwise (or when `images`) overlay/000000.png ...
 class OverlayWriter {
  public:
   OverlayWriter(const std::filesystem::path& out_dir, double fps, int width,
-                int height);
+                int height, bool images = false);
   void Write(const cv::Mat& bgr);
   void Close();
   // The file or folder written, relative to out_dir.

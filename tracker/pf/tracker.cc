@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <future>
+#include <opencv2/imgproc.hpp>
 
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
@@ -100,9 +101,9 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
 
   std::unique_ptr<OverlayWriter> overlay;
   if (!options.overlay_dir.empty()) {
-    overlay = std::make_unique<OverlayWriter>(options.overlay_dir, setup->fps,
-                                              input_camera.width,
-                                              input_camera.height);
+    overlay = std::make_unique<OverlayWriter>(
+        options.overlay_dir, setup->fps, input_camera.width,
+        input_camera.height, options.overlay_images);
     summary.overlay_target = overlay->target();
   }
 
@@ -171,6 +172,11 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     if (overlay) {
       frame.copyTo(canvas);
       DrawContours(likelihood.Project(filter.estimate()), &canvas, to_input);
+      // Frame 0 also shows where the hands' reference colours were taken.
+      for (const cv::Rect& r : summary.reference_rect) {
+        if (r.area() > 0)
+          cv::rectangle(canvas, r, cv::Scalar(255, 255, 255), 1);
+      }
       overlay->Write(canvas);
     }
     progress.Update(1);

@@ -64,8 +64,10 @@ struct TrackRunOptions {
   // Compute each frame's first feature stage during the previous frame's
   // weighting, on one worker (the same output either way).
   bool look_ahead = true;
-  // Where to write the overlay (empty: no overlay).
+  // Where to write the overlay (empty: no overlay), and whether as images
+  // (overlay/000000.png ...) rather than overlay.mp4.
   std::filesystem::path overlay_dir;
+  bool overlay_images = false;
   void Check() const;
 };
 

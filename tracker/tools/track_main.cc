@@ -1,7 +1,8 @@
 // qmocap-track: the particle-filter tracker of section IV.
 //
 //   qmocap-track SEQ_DIR -o OUT_DIR [--config tracker.yaml] [--particles N]
-//                [--threads T] [--seed S] [--overlay] [--bvh] [--force]
+//                [--threads T] [--seed S] [--overlay] [--overlay-frames]
+//                [--bvh] [--force]
 //                [--quiet]
 //   qmocap-track VIDEO_OR_FRAME_FOLDER --camera camera.yaml --init init.yaml
 //                [--model model.yaml] -o OUT_DIR ...
@@ -60,6 +61,7 @@ struct Flags {
   double fps = 0.0;  // read only when fps_given
   bool fps_given = false;
   bool overlay = false;
+  bool overlay_frames = false;
   bool bvh = false;
   bool force = false;
   bool quiet = false;
@@ -401,7 +403,8 @@ int Run(const Flags& f) {
   options.threads = threads;
   options.quiet = f.quiet;
   options.skip_bad_frames = f.skip_bad_frames;
-  if (f.overlay) options.overlay_dir = staged.path();
+  if (f.overlay || f.overlay_frames) options.overlay_dir = staged.path();
+  options.overlay_images = f.overlay_frames;
   const Model model = setup.model;
   const double fps = setup.fps;
   TrackSummary summary = Track(&setup, options);
@@ -480,6 +483,10 @@ int main(int argc, char** argv) {
       "(default: the video's own, else 15)");
   app.add_flag("--overlay", f.overlay,
                "write overlay.mp4 (or overlay/) of the contours");
+  app.add_flag("--overlay-frames", f.overlay_frames,
+               "write the overlay as overlay/000000.png ... (with --frames 1: "
+               "the model at the initial pose over frame 0, to check an init "
+               "file)");
   app.add_flag("--bvh", f.bvh, "write motion.bvh");
   app.add_flag("--force", f.force, "replace an existing output folder");
   app.add_flag("--quiet", f.quiet, "no progress bar");

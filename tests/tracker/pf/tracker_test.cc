@@ -805,6 +805,21 @@ TEST_F(TrackCommand, OverlayAndBvhAreWritten) {
   EXPECT_TRUE(fs::exists(out / "overlay.mp4") ||
               fs::exists(out / "overlay" / "000005.png"));
   EXPECT_TRUE(fs::exists(out / "motion.bvh"));
+  // As images, and of frame 0 alone: the model at the initial pose, with the
+  // hands' reference rectangles drawn in white.
+  const fs::path frames = Dir() / "out_overlay_frames";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + frames.string() + kFlags +
+                     " --overlay-frames --frames 1"),
+            0);
+  EXPECT_FALSE(fs::exists(frames / "overlay.mp4"));
+  const cv::Mat first =
+      cv::imread((frames / "overlay" / "000000.png").string());
+  ASSERT_FALSE(first.empty());
+  EXPECT_FALSE(fs::exists(frames / "overlay" / "000001.png"));
+  const auto run = nlohmann::json::parse(ReadText(frames / "run.json"));
+  EXPECT_EQ(run["overlay"], "overlay");
+  const auto rect = run["hand_rect"]["right"].get<std::vector<int>>();
+  EXPECT_EQ(first.at<cv::Vec3b>(rect[1], rect[0]), cv::Vec3b(255, 255, 255));
 }
 
 TEST(Init, MissingAndNanFieldsAreNamed) {
