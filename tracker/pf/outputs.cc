@@ -1,14 +1,20 @@
 #include "tracker/pf/outputs.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "tracker/model/error.h"
+#include "tracker/model/kinematics.h"
 #include "tracker/model/sequence.h"
+#include "tracker/pf/camera_pose.h"
 
 namespace qmocap::pf {
 namespace {
@@ -98,6 +104,51 @@ void DrawContours(const ProjectedModel& projection, cv::Mat* bgr,
                        static_cast<int>(std::lround(b.y() * kScale))),
              c, 2, cv::LINE_AA, kShift);
   }
+}
+
+std::string JointsCsv(const Model& model, const Camera& camera,
+                      const PoseTable& table) {
+  std::string out = "frame";
+  for (Side side : kSides) {
+    for (int j = 0; j < kJointsPerArm; ++j) {
+      const std::string base = JointPixelName(side, j);
+      for (const char* c : {"_x", "_y", "_z", "_u", "_v", "_visible"}) {
+        out += "," + base + c;
+      }
+    }
+  }
+  out += "\n";
+  const ModelProjector projector(model);
+  char buf[96];
+  for (std::size_t k = 0; k < table.frames.size(); ++k) {
+    const Kinematics kin = ForwardKinematics(model, table.poses[k]);
+    out += std::to_string(table.frames[k]);
+    for (Side side : kSides) {
+      const int s = static_cast<int>(side);
+      // The limbs each joint is inside, which do not hide it.
+      const std::array<std::vector<int>, kJointsPerArm> inside = {
+          std::vector<int>{Index(UpperArm(side)), Index(PartId::kTorso)},
+          {Index(UpperArm(side)), Index(Forearm(side))},
+          {Index(Forearm(side)), Index(Hand(side))},
+          {Index(Hand(side))}};
+      for (int j = 0; j < kJointsPerArm; ++j) {
+        const Eigen::Vector3d& x = JointOf(kin.arms[s], j);
+        const std::optional<Eigen::Vector2d> uv = camera.Project(x);
+        const bool visible = uv && camera.InImage(*uv) &&
+                             !projector.IsOccluded(kin, camera, x, inside[j]);
+        if (uv) {
+          std::snprintf(buf, sizeof(buf), ",%.6f,%.6f,%.6f,%.3f,%.3f,%d", x.x(),
+                        x.y(), x.z(), uv->x(), uv->y(), visible ? 1 : 0);
+        } else {
+          std::snprintf(buf, sizeof(buf), ",%.6f,%.6f,%.6f,nan,nan,0", x.x(),
+                        x.y(), x.z());
+        }
+        out += buf;
+      }
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 OverlayWriter::OverlayWriter(const std::filesystem::path& out_dir, double fps,

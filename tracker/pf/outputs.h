@@ -1,5 +1,6 @@
-// Outputs of qmocap-track besides estimate.csv: the motion as BVH and the
-// overlay of the estimated model contours on the input (the paper's Fig. 4).
+// Outputs of qmocap-track besides estimate.csv: the motion as BVH, the joint
+// positions, and the overlay of the estimated model contours on the input
+// (the paper's Fig. 4).
 #ifndef QMOCAP_TRACKER_PF_OUTPUTS_H_
 #define QMOCAP_TRACKER_PF_OUTPUTS_H_
 
@@ -22,6 +23,15 @@ namespace qmocap::pf {
 // "Xrotation" holding -elbow, which is exactly the rotation chain of
 // kinematics.h; the root and the wrists carry zero channels.
 std::string MotionToBvh(const Model& model, const PoseTable& table, double fps);
+
+// joints.csv of `table` (docs/tracker.md): a row per frame with, for each
+// arm (right, then left) and joint (shoulder, elbow, wrist, hand tip), its
+// centre in the body frame (`<joint>_x,_y,_z`, metres), its pixel in
+// `camera`'s image (`_u,_v`) and `_visible`: 1 when it projects inside the
+// image and no part of the model at that pose other than the limbs it is
+// inside hides it (the ray test of III-B), 0 otherwise.
+std::string JointsCsv(const Model& model, const Camera& camera,
+                      const PoseTable& table);
 
 // Draws the visible contour segments on `bgr` (in place), coloured by part.
 // `scale` maps the projection's image onto `bgr` (the camera.h pixel grid:

@@ -2,6 +2,7 @@
 //
 //   qmocap-track SEQ_DIR -o OUT_DIR [--config tracker.yaml] [--particles N]
 //                [--threads T] [--seed S] [--overlay] [--overlay-frames]
+//                [--joints]
 //                [--bvh] [--force]
 //                [--quiet]
 //   qmocap-track VIDEO_OR_FRAME_FOLDER --camera camera.yaml --init init.yaml
@@ -62,6 +63,7 @@ struct Flags {
   bool fps_given = false;
   bool overlay = false;
   bool overlay_frames = false;
+  bool joints = false;
   bool bvh = false;
   bool force = false;
   bool quiet = false;
@@ -406,6 +408,7 @@ int Run(const Flags& f) {
   if (f.overlay || f.overlay_frames) options.overlay_dir = staged.path();
   options.overlay_images = f.overlay_frames;
   const Model model = setup.model;
+  const Camera camera = setup.camera;
   const double fps = setup.fps;
   TrackSummary summary = Track(&setup, options);
 
@@ -423,6 +426,10 @@ int Run(const Flags& f) {
   if (f.bvh) {
     WriteFileAtomic(staged.path() / "motion.bvh",
                     MotionToBvh(model, summary.estimate, fps));
+  }
+  if (f.joints) {
+    WriteFileAtomic(staged.path() / "joints.csv",
+                    JointsCsv(model, camera, summary.estimate));
   }
   staged.Commit();
 
@@ -483,6 +490,9 @@ int main(int argc, char** argv) {
       "(default: the video's own, else 15)");
   app.add_flag("--overlay", f.overlay,
                "write overlay.mp4 (or overlay/) of the contours");
+  app.add_flag("--joints", f.joints,
+               "write joints.csv: the estimated joint centres per frame "
+               "(body frame and pixels)");
   app.add_flag("--overlay-frames", f.overlay_frames,
                "write the overlay as overlay/000000.png ... (with --frames 1: "
                "the model at the initial pose over frame 0, to check an init "

@@ -64,6 +64,21 @@ int RunTrack(const std::string& args) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+// The cells of a CSV text, row by row.
+std::vector<std::vector<std::string>> CsvCells(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line);
+    std::string cell;
+    while (std::getline(cells_in, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 Camera SmallCamera() { return Camera::Default(160, 120); }
 
 Pose LateralPose() {
@@ -805,6 +820,12 @@ TEST_F(TrackCommand, OverlayAndBvhAreWritten) {
   EXPECT_TRUE(fs::exists(out / "overlay.mp4") ||
               fs::exists(out / "overlay" / "000005.png"));
   EXPECT_TRUE(fs::exists(out / "motion.bvh"));
+  // joints.csv: a row per frame of the estimate.
+  const fs::path joints = Dir() / "out_joints";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + joints.string() + kFlags +
+                     " --joints"),
+            0);
+  EXPECT_EQ(CsvCells(ReadText(joints / "joints.csv")).size(), 7u);
   // As images, and of frame 0 alone: the model at the initial pose, with the
   // hands' reference rectangles drawn in white.
   const fs::path frames = Dir() / "out_overlay_frames";
@@ -982,6 +1003,55 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
 Eigen::Matrix3d KeyRotation(const aiNodeAnim* ch, int frame) {
   const aiQuaternion q = ch->mRotationKeys[frame].mValue;
   return Eigen::Quaterniond(q.w, q.x, q.y, q.z).toRotationMatrix();
+}
+
+TEST(Joints, PositionsPixelsAndVisibilityOfTheEstimate) {
+  const Model model;
+  Pose forward = Pose::Zero();  // both arms straight out at the camera
+  forward[Index(Dof::kRShoulderFlex)] = 90 * kDeg;
+  forward[Index(Dof::kLShoulderFlex)] = 90 * kDeg;
+  PoseTable table;
+  table.frames = {0, 1};
+  table.poses = {LateralPose(), forward};
+  const Camera front = Camera::Default();
+  const auto rows = CsvCells(JointsCsv(model, front, table));
+  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows[0].size(), 1u + 8u * 6u);
+  EXPECT_EQ(rows[0][1], "r_shoulder_x");
+  EXPECT_EQ(rows[0][48], "l_hand_tip_visible");
+  for (int k = 0; k < 2; ++k) {
+    const Kinematics kin = ForwardKinematics(model, table.poses[k]);
+    for (Side s : kSides) {
+      for (int j = 0; j < kJointsPerArm; ++j) {
+        const int c = 1 + 6 * (static_cast<int>(s) * kJointsPerArm + j);
+        const Eigen::Vector3d& x = JointOf(kin.arms[static_cast<int>(s)], j);
+        const Eigen::Vector2d uv = *front.Project(x);
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(std::stod(rows[k + 1][c + i]), x[i], 1e-6);
+        }
+        EXPECT_NEAR(std::stod(rows[k + 1][c + 3]), uv.x(), 1e-3);
+        EXPECT_NEAR(std::stod(rows[k + 1][c + 4]), uv.y(), 1e-3);
+        // Seen from the front, nothing hides the joints of the lateral
+        // pose; of arms pointing at the camera, the forearm and hand hide
+        // the shoulder and the elbow.
+        const bool hidden = k == 1 && j < 2;
+        EXPECT_EQ(rows[k + 1][c + 5], hidden ? "0" : "1")
+            << rows[0][c + 5] << " " << k;
+      }
+    }
+  }
+  // From behind, the torso hides the hands of arms held out in front, not
+  // the shoulders.
+  const Camera behind =
+      Camera::LookAt(640, 480, 525.0, {0.0, 0.05, -2.4}, {0.0, 0.05, 0.0},
+                     Eigen::Vector3d::UnitY());
+  const auto back = CsvCells(JointsCsv(model, behind, table));
+  for (Side s : kSides) {
+    const int c = 1 + 6 * static_cast<int>(s) * kJointsPerArm;
+    EXPECT_EQ(back[2][c + 5], "1") << "shoulder";
+    EXPECT_EQ(back[2][c + 6 * 2 + 5], "0") << "wrist";
+    EXPECT_EQ(back[2][c + 6 * 3 + 5], "0") << "hand tip";
+  }
 }
 
 TEST(Bvh, AssimpReadsTheAnglesBack) {
