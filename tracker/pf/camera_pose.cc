@@ -17,24 +17,69 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Closer than this (metres) to the camera plane counts as behind it.
 constexpr double kMinDepth = 0.05;
+// The shoulder width is fitted only when 1 px of error on the joints moves
+// it by less than this (relative): seen from the side the shoulders are too
+// close together in the image to say (a 1 px error gave up to 11 %).
+constexpr double kMaxShoulderSd = 0.02;
 
-struct Problem {
-  std::vector<Eigen::Vector3d> world;
-  std::vector<Eigen::Vector2d> px;
-  Eigen::Matrix3d K;
+// The camera pose (camera_from_world = (r, t)) and the factors on the
+// upper arm, forearm and hand lengths and the shoulder width.
+struct Params {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  Eigen::Vector4d scale = Eigen::Vector4d::Ones();
 };
 
-// Residuals (2 per joint, pixels) of camera_from_world = (r, t); false when
-// a joint is not in front of the camera.
-bool Residuals(const Problem& p, const Eigen::Matrix3d& r,
-               const Eigen::Vector3d& t, Eigen::VectorXd* res) {
-  res->resize(2 * static_cast<int>(p.world.size()));
-  for (std::size_t i = 0; i < p.world.size(); ++i) {
-    const Eigen::Vector3d x = r * p.world[i] + t;
-    if (!(x.z() > kMinDepth)) return false;
-    const Eigen::Vector3d h = p.K * x;
-    (*res)[2 * i] = h.x() / h.z() - p.px[i].x();
-    (*res)[2 * i + 1] = h.y() / h.z() - p.px[i].y();
+struct Problem {
+  const Model* model = nullptr;
+  Pose pose = Pose::Zero();
+  std::vector<JointPixel> joints;
+  Eigen::Matrix3d K;
+  bool camera_free = true;
+  std::array<bool, 4> scale_free{};
+  // The joints' body-frame positions while the lengths are fixed.
+  std::vector<Eigen::Vector3d> world;
+
+  int NumFree() const {
+    int n = camera_free ? 6 : 0;
+    for (bool f : scale_free) n += f ? 1 : 0;
+    return n;
+  }
+};
+
+std::vector<Eigen::Vector3d> JointPositions(const Model& model,
+                                            const Pose& pose,
+                                            std::span<const JointPixel> joints,
+                                            const Eigen::Vector4d& scale) {
+  Model scaled = model;
+  scaled.shoulder_half_width *= scale[3];
+  for (ArmDims& arm : scaled.arms) {
+    arm.upper_arm.length *= scale[0];
+    arm.forearm.length *= scale[1];
+    arm.hand.length *= scale[2];
+  }
+  const Kinematics kin = ForwardKinematics(scaled, pose);
+  std::vector<Eigen::Vector3d> out;
+  for (const JointPixel& j : joints) {
+    out.push_back(JointOf(kin.arms[static_cast<int>(j.side)], j.joint));
+  }
+  return out;
+}
+
+// Residuals (2 per joint, pixels); false when a joint is not in front of
+// the camera.
+bool Residuals(const Problem& p, const Params& x, Eigen::VectorXd* res) {
+  const bool lengths = std::any_of(p.scale_free.begin(), p.scale_free.end(),
+                                   [](bool f) { return f; });
+  const std::vector<Eigen::Vector3d> world =
+      lengths ? JointPositions(*p.model, p.pose, p.joints, x.scale) : p.world;
+  res->resize(2 * static_cast<int>(world.size()));
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const Eigen::Vector3d c = x.r * world[i] + x.t;
+    if (!(c.z() > kMinDepth)) return false;
+    const Eigen::Vector3d h = p.K * c;
+    (*res)[2 * i] = h.x() / h.z() - p.joints[i].px.x();
+    (*res)[2 * i + 1] = h.y() / h.z() - p.joints[i].px.y();
   }
   return true;
 }
@@ -45,42 +90,88 @@ Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
-// Levenberg-Marquardt from (r, t); returns the sum of squared residuals
+// `x` moved by `d` over the free parameters: the rotation as a left
+// increment exp(w) r, then t, then the free scales in order.
+Params Step(const Problem& p, const Params& x, const Eigen::VectorXd& d) {
+  Params y = x;
+  int k = 0;
+  if (p.camera_free) {
+    y.r = Exp(d.segment<3>(0)) * x.r;
+    y.t = x.t + d.segment<3>(3);
+    k = 6;
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (p.scale_free[i]) y.scale[i] = x.scale[i] + d[k++];
+  }
+  return y;
+}
+
+// The residuals' derivatives over the free parameters at `x` (central
+// differences); false when a step puts a joint behind the camera.
+bool Jacobian(const Problem& p, const Params& x, Eigen::MatrixXd* jac) {
+  constexpr double kStep = 1e-6;
+  const int n = p.NumFree();
+  jac->resize(2 * static_cast<int>(p.joints.size()), n);
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+    d[k] = kStep;
+    Eigen::VectorXd plus, minus;
+    if (!Residuals(p, Step(p, x, d), &plus) ||
+        !Residuals(p, Step(p, x, -d), &minus)) {
+      return false;
+    }
+    jac->col(k) = (plus - minus) / (2.0 * kStep);
+  }
+  return true;
+}
+
+// The standard deviation of each free scale when every joint coordinate has
+// an error of 1 px (sd 1, independent), from the Gauss-Newton covariance
+// (J^T J)^-1 at the fit; NaN for a scale that is not free, infinity when the
+// joints do not determine it.
+std::array<double, 4> ScaleSd(const Problem& p, const Params& x) {
+  std::array<double, 4> sd;
+  sd.fill(std::numeric_limits<double>::quiet_NaN());
+  Eigen::MatrixXd jac;
+  if (!Jacobian(p, x, &jac)) return sd;
+  const Eigen::MatrixXd jtj = jac.transpose() * jac;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(jtj);
+  const bool invertible = lu.isInvertible();
+  const Eigen::MatrixXd cov =
+      invertible ? Eigen::MatrixXd(lu.inverse()) : Eigen::MatrixXd();
+  int k = p.camera_free ? 6 : 0;
+  for (int i = 0; i < 4; ++i) {
+    if (!p.scale_free[i]) continue;
+    sd[i] = invertible ? std::sqrt(std::max(0.0, cov(k, k))) : kInf;
+    ++k;
+  }
+  return sd;
+}
+
+// Levenberg-Marquardt from `x`; returns the sum of squared residuals
 // (infinity when the start has a joint behind the camera).
-double Refine(const Problem& p, Eigen::Matrix3d* r, Eigen::Vector3d* t) {
+double Refine(const Problem& p, Params* x) {
   Eigen::VectorXd res, trial;
-  if (!Residuals(p, *r, *t, &res)) return kInf;
+  if (!Residuals(p, *x, &res)) return kInf;
   double cost = res.squaredNorm();
   double lambda = 1e-3;
   const int m = static_cast<int>(res.size());
-  Eigen::MatrixXd jac(m, 6);
+  const int n = p.NumFree();
+  Eigen::MatrixXd jac(m, n);
   for (int iter = 0; iter < 200; ++iter) {
-    // Central differences: rotation as a left increment exp(w) r, then t.
-    constexpr double kStep = 1e-6;
-    bool ok = true;
-    for (int k = 0; k < 6 && ok; ++k) {
-      Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
-      d[k] = kStep;
-      Eigen::VectorXd plus, minus;
-      ok = Residuals(p, Exp(d.head<3>()) * *r, *t + d.tail<3>(), &plus) &&
-           Residuals(p, Exp(-d.head<3>()) * *r, *t - d.tail<3>(), &minus);
-      if (ok) jac.col(k) = (plus - minus) / (2.0 * kStep);
-    }
-    if (!ok) break;
-    const Eigen::Matrix<double, 6, 6> jtj = jac.transpose() * jac;
-    const Eigen::Matrix<double, 6, 1> jtr = jac.transpose() * res;
+    if (!Jacobian(p, *x, &jac)) break;
+    const Eigen::MatrixXd jtj = jac.transpose() * jac;
+    const Eigen::VectorXd jtr = jac.transpose() * res;
     bool improved = false;
     while (lambda < 1e12) {
-      Eigen::Matrix<double, 6, 6> a = jtj;
+      Eigen::MatrixXd a = jtj;
       a.diagonal() += lambda * (jtj.diagonal().array() + 1e-9).matrix();
-      const Eigen::Matrix<double, 6, 1> step = a.ldlt().solve(-jtr);
-      const Eigen::Matrix3d r_new = Exp(step.head<3>()) * *r;
-      const Eigen::Vector3d t_new = *t + step.tail<3>();
-      if (step.allFinite() && Residuals(p, r_new, t_new, &trial) &&
+      const Eigen::VectorXd step = a.ldlt().solve(-jtr);
+      const Params next = Step(p, *x, step);
+      if (step.allFinite() && Residuals(p, next, &trial) &&
           trial.squaredNorm() < cost) {
         const double gain = cost - trial.squaredNorm();
-        *r = r_new;
-        *t = t_new;
+        *x = next;
         res = trial;
         cost = trial.squaredNorm();
         lambda = std::max(1e-9, lambda * 0.3);
@@ -93,6 +184,21 @@ double Refine(const Problem& p, Eigen::Matrix3d* r, Eigen::Vector3d* t) {
     if (!improved) break;
   }
   return cost;
+}
+
+// The largest residual and its joint.
+void Worst(const Problem& p, const Params& x, double* max_px, int* worst) {
+  Eigen::VectorXd res;
+  *max_px = 0.0;
+  *worst = -1;
+  if (!Residuals(p, x, &res)) return;
+  for (int i = 0; i * 2 < res.size(); ++i) {
+    const double e = res.segment<2>(2 * i).norm();
+    if (e > *max_px) {
+      *max_px = e;
+      *worst = i;
+    }
+  }
 }
 
 double RotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
@@ -116,13 +222,12 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
                      "needs at least 4 joints to place the camera, got " +
                          std::to_string(joints.size()));
   }
-  const Kinematics kin = ForwardKinematics(model, pose);
   Problem p;
+  p.model = &model;
+  p.pose = pose;
+  p.joints.assign(joints.begin(), joints.end());
   p.K = intrinsics.K;
-  for (const JointPixel& j : joints) {
-    p.world.push_back(JointOf(kin.arms[static_cast<int>(j.side)], j.joint));
-    p.px.push_back(j.px);
-  }
+  p.world = JointPositions(model, pose, joints, Eigen::Vector4d::Ones());
   const int n = static_cast<int>(p.world.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& x : p.world) centroid += x;
@@ -145,7 +250,7 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   std::vector<double> ratios;
   for (int i = 0; i < n; ++i) {
     for (int k = i + 1; k < n; ++k) {
-      const double d2 = (p.px[i] - p.px[k]).norm();
+      const double d2 = (p.joints[i].px - p.joints[k].px).norm();
       if (d2 > 3.0) {
         ratios.push_back(intrinsics.K(0, 0) * (p.world[i] - p.world[k]).norm() /
                          d2);
@@ -180,17 +285,18 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
       const Camera start =
           Camera::LookAt(intrinsics.width, intrinsics.height, 1.0, eye,
                          centroid, Eigen::Vector3d::UnitY());
-      Eigen::Matrix3d r = start.camera_from_world.linear();
-      Eigen::Vector3d t = start.camera_from_world.translation();
+      Params x;
+      x.r = start.camera_from_world.linear();
+      x.t = start.camera_from_world.translation();
       // Centre the joints where the image has them before refining.
       Eigen::Vector2d mean_px = Eigen::Vector2d::Zero();
-      for (const auto& u : p.px) mean_px += u;
+      for (const JointPixel& j : p.joints) mean_px += j.px;
       mean_px /= n;
       const Eigen::Vector3d ray =
           p.K.inverse() * Eigen::Vector3d(mean_px.x(), mean_px.y(), 1.0);
-      t += (ray / ray.z() * distance) - Eigen::Vector3d(0, 0, distance);
-      const double cost = Refine(p, &r, &t);
-      if (std::isfinite(cost)) fits.push_back({cost, r, t});
+      x.t += (ray / ray.z() * distance) - Eigen::Vector3d(0, 0, distance);
+      const double cost = Refine(p, &x);
+      if (std::isfinite(cost)) fits.push_back({cost, x.r, x.t});
     }
   }
   if (fits.empty()) {
@@ -210,15 +316,87 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
       break;
     }
   }
-  Eigen::VectorXd res;
-  Residuals(p, fits[0].r, fits[0].t, &res);
-  for (int i = 0; i < n; ++i) {
-    const double e = res.segment<2>(2 * i).norm();
-    if (e > out.max_px) {
-      out.max_px = e;
-      out.worst = i;
+  Params best;
+  best.r = fits[0].r;
+  best.t = fits[0].t;
+  Worst(p, best, &out.max_px, &out.worst);
+  return out;
+}
+
+LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
+                             const Camera& camera, bool refine_camera,
+                             std::span<const JointPixel> joints,
+                             const std::string& source,
+                             const std::string& field) {
+  Problem p;
+  p.model = &model;
+  p.pose = pose;
+  p.joints.assign(joints.begin(), joints.end());
+  p.K = camera.K;
+  p.camera_free = refine_camera;
+  std::array<bool, 2> shoulder{};
+  for (const JointPixel& j : joints) {
+    if (j.joint >= 1) p.scale_free[j.joint - 1] = true;
+    if (j.joint == 0) shoulder[static_cast<int>(j.side)] = true;
+  }
+  p.scale_free[3] = !refine_camera && shoulder[0] && shoulder[1];
+  if (!p.scale_free[0] && !p.scale_free[1] && !p.scale_free[2]) {
+    throw InputError(source, field,
+                     "fitting the limb lengths needs an elbow, wrist or hand "
+                     "tip among the joints");
+  }
+  if (static_cast<int>(joints.size()) * 2 < p.NumFree() + 2) {
+    throw InputError(source, field,
+                     "too few joints to fit the limb lengths" +
+                         std::string(refine_camera ? " and the camera" : ""));
+  }
+  Params start;
+  start.r = camera.camera_from_world.linear();
+  start.t = camera.camera_from_world.translation();
+  Params x = start;
+  double cost = Refine(p, &x);
+  if (!std::isfinite(cost)) {
+    throw InputError(source, field,
+                     "the joints put part of the arms behind the camera");
+  }
+  std::array<double, 4> sd = ScaleSd(p, x);
+  bool shoulders_too_close = false;
+  if (p.scale_free[3] && !(sd[3] <= kMaxShoulderSd)) {
+    // Shoulders seen nearly end-on: their width is left as in the model
+    // rather than fitted to the clicks' error.
+    p.scale_free[3] = false;
+    shoulders_too_close = true;
+    x = start;
+    cost = Refine(p, &x);
+    sd = ScaleSd(p, x);
+  }
+  constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm", "hand",
+                                                 "shoulder width"};
+  LimbLengthFit out;
+  out.model = model;
+  out.shoulders_too_close = shoulders_too_close;
+  for (int i = 0; i < 4; ++i) {
+    out.scale[i] = x.scale[i];
+    out.fitted[i] = p.scale_free[i];
+    out.sd_1px[i] = p.scale_free[i] ? sd[i] : 0.0;
+    if (!(x.scale[i] >= 0.6 && x.scale[i] <= 1.6)) {
+      throw InputError(source, field,
+                       std::string("the joints ask for a ") + kLimbs[i] + " " +
+                           std::to_string(x.scale[i]) +
+                           " times the model's; check the joints, the pose "
+                           "and the model");
     }
   }
+  for (ArmDims& arm : out.model.arms) {
+    arm.upper_arm.length *= x.scale[0];
+    arm.forearm.length *= x.scale[1];
+    arm.hand.length *= x.scale[2];
+  }
+  out.model.shoulder_half_width *= x.scale[3];
+  out.camera_from_world.linear() = x.r;
+  out.camera_from_world.translation() = x.t;
+  out.rms_px = std::sqrt(cost / static_cast<double>(joints.size()));
+  Worst(p, x, &out.max_px, &out.worst);
   return out;
 }
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <span>
 #include <string>
 
@@ -51,6 +52,41 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
                             std::span<const JointPixel> joints,
                             const std::string& source,
                             const std::string& field);
+
+// The limb lengths of the person, from the same joints: the upper arm,
+// forearm and hand lengths of `model` scaled (one factor per limb, the same
+// on both arms) so that the model at `pose` projects its joints onto
+// `joints` through `camera`. A limb's length is fitted only when the joint at
+// its distal end is given (elbow: upper arm, wrist: forearm, hand tip:
+// hand). With `refine_camera` the camera's pose is refined from
+// `camera.camera_from_world` too, and the shoulder width stays as in the
+// model (it sets the scale); otherwise the camera is taken as it is and the
+// shoulder width is fitted as well when both shoulders are given and they
+// determine it (1 px of error moving it by less than 2 %).
+struct LimbLengthFit {
+  Model model;  // `model` with the fitted lengths
+  // Upper arm, forearm, hand, shoulder width: factors on the model's.
+  std::array<double, 4> scale{1, 1, 1, 1};
+  std::array<bool, 4> fitted{};
+  // The standard deviation of each fitted factor for 1 px of error on every
+  // joint coordinate (scale it by the clicks' error); 0 when not fitted.
+  std::array<double, 4> sd_1px{};
+  // Both shoulders were given with the camera known, but they are too close
+  // together in the image to fit their width, which was kept.
+  bool shoulders_too_close = false;
+  Eigen::Isometry3d camera_from_world = Eigen::Isometry3d::Identity();
+  double rms_px = 0.0;
+  double max_px = 0.0;
+  int worst = -1;
+};
+
+// Throws InputError naming `source` and `field` when no length can be
+// fitted or one comes out outside 0.6-1.6 times the model's.
+LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
+                             const Camera& camera, bool refine_camera,
+                             std::span<const JointPixel> joints,
+                             const std::string& source,
+                             const std::string& field);
 
 }  // namespace qmocap::pf
 

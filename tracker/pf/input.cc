@@ -269,6 +269,10 @@ InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
     }
     joints.CheckNoUnknownKeys();
   }
+  init.fit_lengths = root.Bool("fit_lengths", false);
+  if (init.fit_lengths && init.joints_px.empty()) {
+    root.Fail("fit_lengths", "needs joints_px to fit the limb lengths to");
+  }
   root.CheckNoUnknownKeys();
   return init;
 }

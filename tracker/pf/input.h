@@ -70,6 +70,8 @@ struct InitSpec {
   // Image positions of arm joints in frame 0 (`joints_px`), for placing the
   // camera (camera_pose.h) or checking its pose; empty when not given.
   std::vector<JointPixel> joints_px;
+  // Fit the model's limb lengths to joints_px (`fit_lengths: true`).
+  bool fit_lengths = false;
 };
 
 InitSpec LoadInitFile(const std::string& path, const Camera& camera);

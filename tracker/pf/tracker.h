@@ -18,6 +18,7 @@
 #include "tracker/model/camera.h"
 #include "tracker/model/model.h"
 #include "tracker/model/pose_csv.h"
+#include "tracker/pf/camera_pose.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/input.h"
 
@@ -52,6 +53,10 @@ struct TrackSetup {
   // frame 0 of a sequence's, or "init file") and the body model from
   // ("sequence.yaml", "--model" or "default"). For run.json.
   std::string init_source = "init file";
+  // The limb-length factors fitted to the init file's joints (upper arm,
+  // forearm, hand, shoulder width; camera_pose.h), when it asked for them. For
+  // run.json.
+  std::optional<LimbLengthFit> limb_fit;
   std::string model_source = "sequence.yaml";
   std::optional<double> joints_rms_px;
 };

@@ -172,6 +172,42 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
   }
 }
 
+// With `fit_lengths` in the init file: the model's limb lengths fitted to
+// its joints, with the camera's pose refined too when it was placed from
+// them.
+void FitLengthsIfAsked(const InitSpec& init, const Flags& f,
+                       TrackSetup* setup) {
+  if (!init.fit_lengths) return;
+  const bool refine_camera = setup->camera_pose_source == "joints_px";
+  const LimbLengthFit fit =
+      FitLimbLengths(setup->model, setup->initial, setup->camera, refine_camera,
+                     init.joints_px, f.init, "joints_px");
+  setup->model = fit.model;
+  if (refine_camera) setup->camera.camera_from_world = fit.camera_from_world;
+  setup->joints_rms_px = fit.rms_px;
+  setup->model_source += " (limb lengths fitted)";
+  setup->limb_fit = fit;
+  if (!f.quiet) {
+    if (fit.shoulders_too_close) {
+      std::fprintf(stderr,
+                   "qmocap-track: the shoulder width is kept as in the model: "
+                   "the shoulders are too close together in the image to fit "
+                   "it (1 px on them would move it by more than 2 %%)\n");
+    }
+    const ArmDims& arm = fit.model.arms[0];
+    std::fprintf(stderr,
+                 "qmocap-track: fitted the limb lengths to the %zu joints: "
+                 "upper arm %.3f m (x%.3f), forearm %.3f m (x%.3f), hand "
+                 "%.3f m (x%.3f), shoulder width %.3f m (x%.3f)%s, %.1f px "
+                 "RMS\n",
+                 init.joints_px.size(), arm.upper_arm.length, fit.scale[0],
+                 arm.forearm.length, fit.scale[1], arm.hand.length,
+                 fit.scale[2], 2.0 * fit.model.shoulder_half_width,
+                 fit.scale[3], refine_camera ? ", camera refined" : "",
+                 fit.rms_px);
+  }
+}
+
 TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
   if (f.fps_given) {
     throw InputError(dir.string(), "--fps",
@@ -204,6 +240,7 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
     setup.hand_rect = init.hand_rect;
     setup.init_source = "init file";
     if (!init.joints_px.empty()) PlaceOrCheckCamera(init, true, f, &setup);
+    FitLengthsIfAsked(init, f, &setup);
   } else {
     // The manual initialisation of section V, taken from the ground truth:
     // frame 0 of groundtruth.csv and nothing else of it.
@@ -275,6 +312,7 @@ TrackSetup SetupFromVideo(const Flags& f) {
   if (!init.joints_px.empty()) {
     PlaceOrCheckCamera(init, camera_file.has_pose, f, &setup);
   }
+  FitLengthsIfAsked(init, f, &setup);
   std::error_code ec;
   if (fs::is_directory(f.input, ec)) {
     setup.frames =
@@ -420,6 +458,20 @@ int Run(const Flags& f) {
   run["camera"] = CameraJson(setup.camera, setup.camera_pose_source);
   run["init_source"] = setup.init_source;
   run["model_source"] = setup.model_source;
+  if (setup.limb_fit) {
+    const ArmDims& arm = setup.limb_fit->model.arms[0];
+    run["limb_lengths"] = {
+        {"scale", setup.limb_fit->scale},
+        {"fitted", setup.limb_fit->fitted},
+        {"sd_1px", setup.limb_fit->sd_1px},
+        {"shoulders_too_close", setup.limb_fit->shoulders_too_close},
+        {"upper_arm_m", arm.upper_arm.length},
+        {"forearm_m", arm.forearm.length},
+        {"hand_m", arm.hand.length},
+        {"shoulder_width_m", 2.0 * setup.limb_fit->model.shoulder_half_width},
+        {"rms_px", setup.limb_fit->rms_px},
+        {"max_px", setup.limb_fit->max_px}};
+  }
   if (setup.joints_rms_px)
     run["camera"]["joints_rms_px"] = *setup.joints_rms_px;
   WriteFileAtomic(staged.path() / "run.json", run.dump(2) + "\n");

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -22,15 +24,16 @@ Pose ArmsPose() {
   return x;
 }
 
-// Shoulders, elbows and wrists of both arms as `camera` sees them.
+// Shoulders, elbows and wrists (and with `per_arm` 4 hand tips) of both
+// arms as `camera` sees them.
 std::vector<JointPixel> Project(const Model& model, const Pose& pose,
                                 const Camera& camera, double noise_px,
-                                std::mt19937* rng) {
+                                std::mt19937* rng, int per_arm = 3) {
   const Kinematics kin = ForwardKinematics(model, pose);
   std::normal_distribution<double> noise(0.0, noise_px);
   std::vector<JointPixel> out;
   for (Side s : kSides) {
-    for (int j = 0; j < 3; ++j) {
+    for (int j = 0; j < per_arm; ++j) {
       const auto uv = camera.Project(JointOf(kin.arms[static_cast<int>(s)], j));
       EXPECT_TRUE(uv.has_value());
       Eigen::Vector2d px = *uv;
@@ -45,12 +48,15 @@ struct Placement {
   const char* name;
   Eigen::Vector3d eye;
   Eigen::Vector3d target;
+  // The shoulders seen nearly end-on: 1 px on the joints moves the fitted
+  // shoulder width by about 4 %, so it is not fitted.
+  bool shoulders_end_on = false;
 };
 
 const std::vector<Placement> kPlacements = {
     {"front", {0.0, 0.05, 2.4}, {0.0, 0.05, 0.0}},
     {"right and above", {1.2, 0.9, 2.0}, {0.0, -0.1, 0.0}},
-    {"from the side", {2.6, 0.2, 0.6}, {0.0, -0.1, 0.0}},
+    {"from the side", {2.6, 0.2, 0.6}, {0.0, -0.1, 0.0}, true},
     {"from below, close", {-0.4, -0.9, 1.5}, {0.0, 0.0, 0.0}},
 };
 
@@ -92,6 +98,110 @@ TEST(CameraPose, ClickedJointsGiveTheCameraClosely) {
                   .angle(),
               8.0 * kDeg)
         << at.name;
+  }
+}
+
+// All four joints of both arms.
+std::vector<JointPixel> AllJoints(const Model& model, const Pose& pose,
+                                  const Camera& camera, double noise_px,
+                                  std::mt19937* rng) {
+  return Project(model, pose, camera, noise_px, rng, kJointsPerArm);
+}
+
+Model Scaled(double upper, double fore, double hand, double shoulders = 1.0) {
+  Model m;
+  m.shoulder_half_width *= shoulders;
+  for (ArmDims& arm : m.arms) {
+    arm.upper_arm.length *= upper;
+    arm.forearm.length *= fore;
+    arm.hand.length *= hand;
+  }
+  return m;
+}
+
+TEST(LimbLengths, ExactJointsGiveTheLengths) {
+  for (const Placement& at : kPlacements) {
+    const Camera camera = Camera::LookAt(640, 480, 525.0, at.eye, at.target,
+                                         Eigen::Vector3d::UnitY());
+    for (const bool refine_camera : {false, true}) {
+      // With the camera refined the shoulder width sets the scale and stays
+      // as in the model; with the camera known it is fitted too, unless the
+      // shoulders are seen end-on.
+      const bool shoulders_fitted = !refine_camera && !at.shoulders_end_on;
+      const double shoulders = shoulders_fitted ? 1.08 : 1.0;
+      const Model person = Scaled(1.1, 0.92, 1.05, shoulders);
+      const auto joints = AllJoints(person, ArmsPose(), camera, 0.0, nullptr);
+      Camera start = camera;
+      if (refine_camera) {  // the camera placed with the wrong lengths
+        start.camera_from_world =
+            FitCameraPose(Model{}, ArmsPose(), camera, joints, "i", "j")
+                .camera_from_world;
+      }
+      const LimbLengthFit fit = FitLimbLengths(Model{}, ArmsPose(), start,
+                                               refine_camera, joints, "i", "j");
+      EXPECT_NEAR(fit.scale[0], 1.1, 1e-6) << at.name << refine_camera;
+      EXPECT_NEAR(fit.scale[1], 0.92, 1e-6) << at.name << refine_camera;
+      EXPECT_NEAR(fit.scale[2], 1.05, 1e-6) << at.name << refine_camera;
+      EXPECT_NEAR(fit.scale[3], shoulders, 1e-6) << at.name << refine_camera;
+      EXPECT_EQ(fit.fitted[3], shoulders_fitted) << at.name << refine_camera;
+      EXPECT_LT(fit.rms_px, 1e-5);
+      EXPECT_NEAR(fit.model.arms[0].forearm.length,
+                  person.arms[0].forearm.length, 1e-6);
+    }
+  }
+}
+
+TEST(LimbLengths, ClickedJointsGiveTheLengthsClosely) {
+  // Joints marked within 1 px. Over 30 draws of the noise per placement the
+  // relative error was at most 2.6 % (upper arm), 4.8 % (forearm), 7.9 %
+  // (hand) and 2.2 % (shoulder width), 0.5-1.3 %, 0.9-1.8 %, 1.4-3.1 % and
+  // 0.5-0.8 % on average, as the reported sd_1px predicts (0.6-1.1 %,
+  // 0.9-1.9 %, 1.7-3.1 %, 0.7-1.0 %); within 2 px about twice that.
+  std::mt19937 rng(3);
+  for (const Placement& at : kPlacements) {
+    const Camera camera = Camera::LookAt(640, 480, 525.0, at.eye, at.target,
+                                         Eigen::Vector3d::UnitY());
+    const std::array<double, 4> truth = {1.1, 0.92, 1.05,
+                                         at.shoulders_end_on ? 1.0 : 1.08};
+    const Model person = Scaled(truth[0], truth[1], truth[2], truth[3]);
+    const auto joints = AllJoints(person, ArmsPose(), camera, 1.0, &rng);
+    const LimbLengthFit fit =
+        FitLimbLengths(Model{}, ArmsPose(), camera, false, joints, "i", "j");
+    EXPECT_EQ(fit.fitted[3], !at.shoulders_end_on) << at.name;
+    const std::array<double, 4> bound = {0.04, 0.08, 0.12, 0.04};
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_LT(std::abs(fit.scale[i] - truth[i]) / truth[i], bound[i])
+          << at.name << " limb " << i;
+      if (fit.fitted[i]) {
+        // The error is within 4 sd of what 1 px predicts.
+        EXPECT_LT(std::abs(fit.scale[i] - truth[i]), 4.0 * fit.sd_1px[i])
+            << at.name << " limb " << i;
+      }
+    }
+    EXPECT_LT(fit.rms_px, 2.0) << at.name;
+  }
+}
+
+TEST(LimbLengths, UnfittableJointsAreRefused) {
+  const Camera camera = Camera::Default();
+  auto joints = AllJoints(Model{}, ArmsPose(), camera, 0.0, nullptr);
+  std::vector<JointPixel> shoulders;
+  for (const JointPixel& j : joints) {
+    if (j.joint == 0) shoulders.push_back(j);
+  }
+  EXPECT_THROW(
+      FitLimbLengths(Model{}, ArmsPose(), camera, false, shoulders, "i", "j"),
+      InputError);
+  // Joints of a forearm twice as long as any model would allow.
+  const auto long_arms =
+      AllJoints(Scaled(1.0, 2.0, 1.0), ArmsPose(), camera, 0.0, nullptr);
+  try {
+    FitLimbLengths(Model{}, ArmsPose(), camera, false, long_arms, "init.yaml",
+                   "joints_px");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("forearm"), std::string::npos)
+        << e.what();
   }
 }
 

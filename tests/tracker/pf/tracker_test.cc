@@ -291,6 +291,24 @@ class TrackCommand : public ::testing::Test {
     return " --camera " + (Dir() / "cam2.yaml").string() + " --init " +
            (Dir() / "init2.yaml").string();
   }
+  // An init file with frame 0 of the sequence's ground truth and the hand
+  // rectangles of `run` (the run.json of a track of the sequence).
+  static std::string GroundTruthInit(const nlohmann::json& run) {
+    const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
+    std::ostringstream init;
+    init.precision(17);
+    init << "pose:\n";
+    for (int d = 0; d < kNumDofs; ++d) {
+      init << "  " << kDofNames[d] << ": " << gt.poses[0][d] << "\n";
+    }
+    init << "hand_rect:\n";
+    for (const char* side : {"right", "left"}) {
+      const auto r = run["hand_rect"][side].get<std::vector<int>>();
+      init << "  " << side << ": [" << r[0] << ", " << r[1] << ", " << r[2]
+           << ", " << r[3] << "]\n";
+    }
+    return init.str();
+  }
   static const std::string kFlags;
   static fs::path* dir_;
 };
@@ -373,20 +391,7 @@ TEST_F(TrackCommand, InitAndModelFilesReplaceTheSequencesOwn) {
   auto run = nlohmann::json::parse(ReadText(ref / "run.json"));
   EXPECT_EQ(run["init_source"], "groundtruth.csv");
   EXPECT_EQ(run["model_source"], "sequence.yaml");
-  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
-  std::ostringstream init;
-  init.precision(17);
-  init << "pose:\n";
-  for (int d = 0; d < kNumDofs; ++d) {
-    init << "  " << kDofNames[d] << ": " << gt.poses[0][d] << "\n";
-  }
-  init << "hand_rect:\n";
-  for (const char* side : {"right", "left"}) {
-    const auto r = run["hand_rect"][side].get<std::vector<int>>();
-    init << "  " << side << ": [" << r[0] << ", " << r[1] << ", " << r[2]
-         << ", " << r[3] << "]\n";
-  }
-  std::ofstream(Dir() / "init_seq.yaml") << init.str();
+  std::ofstream(Dir() / "init_seq.yaml") << GroundTruthInit(run);
   const fs::path no_gt = Copy("seq_no_gt");
   fs::remove(no_gt / "groundtruth.csv");
   const fs::path out = Dir() / "out_init_file";
@@ -421,6 +426,102 @@ TEST_F(TrackCommand, InitAndModelFilesReplaceTheSequencesOwn) {
   const fs::path bad = Dir() / "out_seq_camera";
   EXPECT_EQ(RunTrack(Seq().string() + " -o " + bad.string() + kFlags +
                      CameraAndInitFlags()),
+            2);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
+  const fs::path ref = Dir() / "out_fit_ref";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + ref.string() + kFlags + " --force"),
+      0);
+  const auto ref_run = nlohmann::json::parse(ReadText(ref / "run.json"));
+  // Where the sequence's camera sees the joints of the ground truth's frame
+  // 0, hand tips included.
+  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
+  const Kinematics kin = ForwardKinematics(Model{}, gt.poses[0]);
+  std::ostringstream joints;
+  joints.precision(17);
+  joints << "joints_px:\n";
+  for (Side s : kSides) {
+    for (int j = 0; j < kJointsPerArm; ++j) {
+      const Eigen::Vector2d uv =
+          *SmallCamera().Project(JointOf(kin.arms[static_cast<int>(s)], j));
+      joints << "  " << JointPixelName(s, j) << ": [" << uv.x() << ", "
+             << uv.y() << "]\n";
+    }
+  }
+  const std::string init = GroundTruthInit(ref_run) + joints.str();
+  std::ofstream(Dir() / "init_fit.yaml") << init << "fit_lengths: true\n";
+  std::ofstream(Dir() / "init_no_fit.yaml") << init;
+  // A model with 20 % longer forearms than the person's.
+  Model wrong;
+  for (ArmDims& arm : wrong.arms) arm.forearm.length *= 1.2;
+  YAML::Emitter model_yaml;
+  EmitModel(wrong, &model_yaml);
+  std::ofstream(Dir() / "model_wrong.yaml") << model_yaml.c_str() << "\n";
+  const std::string model = " --model " + (Dir() / "model_wrong.yaml").string();
+
+  const fs::path out = Dir() / "out_fit";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + out.string() + model + " --init " +
+               (Dir() / "init_fit.yaml").string() + kFlags + " --force"),
+      0);
+  const auto run = nlohmann::json::parse(ReadText(out / "run.json"));
+  EXPECT_EQ(run["model_source"], "--model (limb lengths fitted)");
+  const auto scale = run["limb_lengths"]["scale"].get<std::vector<double>>();
+  const auto fitted = run["limb_lengths"]["fitted"].get<std::vector<bool>>();
+  const std::vector<double> truth = {1.0, 1.0 / 1.2, 1.0, 1.0};
+  ASSERT_EQ(scale.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(scale[i], truth[i], 1e-6) << i;
+    // At 160x120 the shoulders are 22 px apart: 1 px on each would move
+    // their width by about 6 %, so it is not fitted.
+    EXPECT_EQ(fitted[i], i < 3) << i;
+  }
+  EXPECT_TRUE(run["limb_lengths"]["shoulders_too_close"].get<bool>());
+  EXPECT_NEAR(run["limb_lengths"]["forearm_m"].get<double>(),
+              Model{}.arms[0].forearm.length, 1e-6);
+  EXPECT_LT(run["limb_lengths"]["rms_px"].get<double>(), 1e-4);
+  EXPECT_GT(run["limb_lengths"]["sd_1px"][1].get<double>(), 0.0);
+
+  // The track is the one with a model file of the fitted lengths, bit for
+  // bit; without fit_lengths the same joints only check the camera.
+  Model fitted_model = wrong;
+  for (ArmDims& arm : fitted_model.arms) {
+    arm.upper_arm.length *= scale[0];
+    arm.forearm.length *= scale[1];
+    arm.hand.length *= scale[2];
+  }
+  fitted_model.shoulder_half_width *= scale[3];
+  YAML::Emitter fitted_yaml;
+  EmitModel(fitted_model, &fitted_yaml);
+  std::ofstream(Dir() / "model_fitted.yaml") << fitted_yaml.c_str() << "\n";
+  const fs::path out_file = Dir() / "out_fitted_file";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + out_file.string() + " --model " +
+               (Dir() / "model_fitted.yaml").string() + " --init " +
+               (Dir() / "init_no_fit.yaml").string() + kFlags + " --force"),
+      0);
+  EXPECT_EQ(ReadText(out / "estimate.csv"),
+            ReadText(out_file / "estimate.csv"));
+  const fs::path out_no_fit = Dir() / "out_no_fit";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + out_no_fit.string() + model +
+                     " --init " + (Dir() / "init_no_fit.yaml").string() +
+                     kFlags + " --force"),
+            0);
+  const auto no_fit = nlohmann::json::parse(ReadText(out_no_fit / "run.json"));
+  EXPECT_FALSE(no_fit.contains("limb_lengths"));
+  EXPECT_EQ(no_fit["model_source"], "--model");
+  EXPECT_NE(ReadText(out / "estimate.csv"),
+            ReadText(out_no_fit / "estimate.csv"));
+
+  // fit_lengths without joints: exit 2, naming the key.
+  std::ofstream(Dir() / "init_fit_bad.yaml")
+      << GroundTruthInit(ref_run) << "fit_lengths: true\n";
+  const fs::path bad = Dir() / "out_fit_bad";
+  EXPECT_EQ(RunTrack(Seq().string() + " -o " + bad.string() + " --init " +
+                     (Dir() / "init_fit_bad.yaml").string() + kFlags),
             2);
   EXPECT_FALSE(fs::exists(bad));
 }
