@@ -20,8 +20,10 @@ hand_rect:
   left: [402, 380, 10, 10]
 # Optional, with joints_px: fit the model's upper arm, forearm and hand
 # lengths (and, with the camera's pose given, the shoulder width) to the
-# joints; mark the hand tips too (docs/tracker.md, "Init file").
+# joints, refining the pose above with them within about pose_sd_deg; mark
+# the hand tips too (docs/tracker.md, "Init file").
 # fit_lengths: true
+# pose_sd_deg: 10
 # Optional: joint centres in pixels of the first frame, any of {r,l}_shoulder,
 # _elbow, _wrist, _hand_tip. With a camera file that gives no pose
 # (camera_from_world, look_at) the camera is placed from them (at least 4);

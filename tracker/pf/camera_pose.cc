@@ -22,12 +22,13 @@ constexpr double kMinDepth = 0.05;
 // close together in the image to say (a 1 px error gave up to 11 %).
 constexpr double kMaxShoulderSd = 0.02;
 
-// The camera pose (camera_from_world = (r, t)) and the factors on the
-// upper arm, forearm and hand lengths and the shoulder width.
+// The camera pose (camera_from_world = (r, t)), the factors on the upper
+// arm, forearm and hand lengths and the shoulder width, and the arms' pose.
 struct Params {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   Eigen::Vector4d scale = Eigen::Vector4d::Ones();
+  Pose pose = Pose::Zero();
 };
 
 struct Problem {
@@ -37,13 +38,38 @@ struct Problem {
   Eigen::Matrix3d K;
   bool camera_free = true;
   std::array<bool, 4> scale_free{};
-  // The joints' body-frame positions while the lengths are fixed.
+  // Free DOFs of the pose, held near `pose` by a Gaussian prior of
+  // deviation `pose_sd` (radians): each adds the residual
+  // (x - pose) / pose_sd, in the units of a pixel residual.
+  std::array<bool, kNumDofs> pose_free{};
+  double pose_sd = 1.0;
+  // With length_sd > 0 the free scales are held near 1 the same way.
+  double length_sd = 0.0;
+  // The joints' body-frame positions while the lengths and pose are fixed.
   std::vector<Eigen::Vector3d> world;
 
+  bool ShapeFree() const {
+    return std::any_of(scale_free.begin(), scale_free.end(),
+                       [](bool f) { return f; }) ||
+           NumPoseFree() > 0;
+  }
+  int NumPoseFree() const {
+    return static_cast<int>(
+        std::count(pose_free.begin(), pose_free.end(), true));
+  }
+  int NumScalePriors() const {
+    if (!(length_sd > 0.0)) return 0;
+    return static_cast<int>(
+        std::count(scale_free.begin(), scale_free.end(), true));
+  }
+  int NumResiduals() const {
+    return 2 * static_cast<int>(joints.size()) + NumPoseFree() +
+           NumScalePriors();
+  }
   int NumFree() const {
     int n = camera_free ? 6 : 0;
     for (bool f : scale_free) n += f ? 1 : 0;
-    return n;
+    return n + NumPoseFree();
   }
 };
 
@@ -66,20 +92,28 @@ std::vector<Eigen::Vector3d> JointPositions(const Model& model,
   return out;
 }
 
-// Residuals (2 per joint, pixels); false when a joint is not in front of
-// the camera.
+// Residuals (2 per joint, pixels, then the pose prior's); false when a
+// joint is not in front of the camera.
 bool Residuals(const Problem& p, const Params& x, Eigen::VectorXd* res) {
-  const bool lengths = std::any_of(p.scale_free.begin(), p.scale_free.end(),
-                                   [](bool f) { return f; });
   const std::vector<Eigen::Vector3d> world =
-      lengths ? JointPositions(*p.model, p.pose, p.joints, x.scale) : p.world;
-  res->resize(2 * static_cast<int>(world.size()));
+      p.ShapeFree() ? JointPositions(*p.model, x.pose, p.joints, x.scale)
+                    : p.world;
+  res->resize(p.NumResiduals());
   for (std::size_t i = 0; i < world.size(); ++i) {
     const Eigen::Vector3d c = x.r * world[i] + x.t;
     if (!(c.z() > kMinDepth)) return false;
     const Eigen::Vector3d h = p.K * c;
     (*res)[2 * i] = h.x() / h.z() - p.joints[i].px.x();
     (*res)[2 * i + 1] = h.y() / h.z() - p.joints[i].px.y();
+  }
+  int k = 2 * static_cast<int>(world.size());
+  for (int d = 0; d < kNumDofs; ++d) {
+    if (p.pose_free[d]) (*res)[k++] = (x.pose[d] - p.pose[d]) / p.pose_sd;
+  }
+  if (p.length_sd > 0.0) {
+    for (int i = 0; i < 4; ++i) {
+      if (p.scale_free[i]) (*res)[k++] = (x.scale[i] - 1.0) / p.length_sd;
+    }
   }
   return true;
 }
@@ -103,6 +137,9 @@ Params Step(const Problem& p, const Params& x, const Eigen::VectorXd& d) {
   for (int i = 0; i < 4; ++i) {
     if (p.scale_free[i]) y.scale[i] = x.scale[i] + d[k++];
   }
+  for (int i = 0; i < kNumDofs; ++i) {
+    if (p.pose_free[i]) y.pose[i] = x.pose[i] + d[k++];
+  }
   return y;
 }
 
@@ -111,7 +148,7 @@ Params Step(const Problem& p, const Params& x, const Eigen::VectorXd& d) {
 bool Jacobian(const Problem& p, const Params& x, Eigen::MatrixXd* jac) {
   constexpr double kStep = 1e-6;
   const int n = p.NumFree();
-  jac->resize(2 * static_cast<int>(p.joints.size()), n);
+  jac->resize(p.NumResiduals(), n);
   for (int k = 0; k < n; ++k) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
     d[k] = kStep;
@@ -126,7 +163,8 @@ bool Jacobian(const Problem& p, const Params& x, Eigen::MatrixXd* jac) {
 }
 
 // The standard deviation of each free scale when every joint coordinate has
-// an error of 1 px (sd 1, independent), from the Gauss-Newton covariance
+// an error of 1 px (sd 1, independent) and the pose its prior's deviation,
+// from the Gauss-Newton covariance
 // (J^T J)^-1 at the fit; NaN for a scale that is not free, infinity when the
 // joints do not determine it.
 std::array<double, 4> ScaleSd(const Problem& p, const Params& x) {
@@ -192,7 +230,7 @@ void Worst(const Problem& p, const Params& x, double* max_px, int* worst) {
   *max_px = 0.0;
   *worst = -1;
   if (!Residuals(p, x, &res)) return;
-  for (int i = 0; i * 2 < res.size(); ++i) {
+  for (int i = 0; i < static_cast<int>(p.joints.size()); ++i) {
     const double e = res.segment<2>(2 * i).norm();
     if (e > *max_px) {
       *max_px = e;
@@ -324,19 +362,31 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
 }
 
 LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
+                             double pose_sd, double length_sd,
                              const Camera& camera, bool refine_camera,
                              std::span<const JointPixel> joints,
                              const std::string& source,
                              const std::string& field) {
   Problem p;
+  p.length_sd = length_sd;
   p.model = &model;
   p.pose = pose;
   p.joints.assign(joints.begin(), joints.end());
   p.K = camera.K;
   p.camera_free = refine_camera;
+  p.pose_sd = pose_sd;
   std::array<bool, 2> shoulder{};
   for (const JointPixel& j : joints) {
-    if (j.joint >= 1) p.scale_free[j.joint - 1] = true;
+    if (j.joint >= 1) {
+      p.scale_free[j.joint - 1] = true;
+      // The joints of an arm beyond its shoulder move with its DOFs.
+      if (pose_sd > 0.0) {
+        const int first = FirstDof(j.side);
+        for (int d = first; d < first + kDofsPerArm; ++d) {
+          p.pose_free[d] = !model.fixed[d];
+        }
+      }
+    }
     if (j.joint == 0) shoulder[static_cast<int>(j.side)] = true;
   }
   p.scale_free[3] = !refine_camera && shoulder[0] && shoulder[1];
@@ -345,7 +395,10 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
                      "fitting the limb lengths needs an elbow, wrist or hand "
                      "tip among the joints");
   }
-  if (static_cast<int>(joints.size()) * 2 < p.NumFree() + 2) {
+  // The pose, and the lengths under a prior, are held by their priors; the
+  // rest needs the joints, with some to spare.
+  const int unheld = p.NumFree() - p.NumPoseFree() - p.NumScalePriors();
+  if (static_cast<int>(joints.size()) * 2 < unheld + 2) {
     throw InputError(source, field,
                      "too few joints to fit the limb lengths" +
                          std::string(refine_camera ? " and the camera" : ""));
@@ -353,9 +406,9 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
   Params start;
   start.r = camera.camera_from_world.linear();
   start.t = camera.camera_from_world.translation();
+  start.pose = pose;
   Params x = start;
-  double cost = Refine(p, &x);
-  if (!std::isfinite(cost)) {
+  if (!std::isfinite(Refine(p, &x))) {
     throw InputError(source, field,
                      "the joints put part of the arms behind the camera");
   }
@@ -367,7 +420,7 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
     p.scale_free[3] = false;
     shoulders_too_close = true;
     x = start;
-    cost = Refine(p, &x);
+    Refine(p, &x);
     sd = ScaleSd(p, x);
   }
   constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm", "hand",
@@ -395,7 +448,13 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
   out.model.shoulder_half_width *= x.scale[3];
   out.camera_from_world.linear() = x.r;
   out.camera_from_world.translation() = x.t;
-  out.rms_px = std::sqrt(cost / static_cast<double>(joints.size()));
+  out.given_pose = pose;
+  out.pose = model.Clamp(x.pose);
+  out.pose_fitted = p.pose_free;
+  Eigen::VectorXd res;
+  Residuals(p, x, &res);
+  const int n = static_cast<int>(joints.size());
+  out.rms_px = std::sqrt(res.head(2 * n).squaredNorm() / n);
   Worst(p, x, &out.max_px, &out.worst);
   return out;
 }

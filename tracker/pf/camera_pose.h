@@ -55,26 +55,36 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
 
 // The limb lengths of the person, from the same joints: the upper arm,
 // forearm and hand lengths of `model` scaled (one factor per limb, the same
-// on both arms) so that the model at `pose` projects its joints onto
-// `joints` through `camera`. A limb's length is fitted only when the joint at
-// its distal end is given (elbow: upper arm, wrist: forearm, hand tip:
-// hand). With `refine_camera` the camera's pose is refined from
-// `camera.camera_from_world` too, and the shoulder width stays as in the
-// model (it sets the scale); otherwise the camera is taken as it is and the
-// shoulder width is fitted as well when both shoulders are given and they
-// determine it (1 px of error moving it by less than 2 %).
+// on both arms) so that the model projects its joints onto `joints` through
+// `camera`. A limb's length is fitted only when the joint at its distal end
+// is given (elbow: upper arm, wrist: forearm, hand tip: hand). The pose is
+// fitted with them, held near `pose` by a Gaussian prior of deviation
+// `pose_sd` (radians; 0 keeps it as it is): a limb's length and how far it
+// points out of the image plane trade off in one view, so a length fitted at
+// a wrong pose would be wrong, and the prior settles what the image cannot.
+// With `length_sd` > 0 the factors have a prior too, N(1, length_sd^2), so
+// that a length the joints do not determine stays near the model's.
+// The DOFs of an arm without a joint beyond its shoulder, and the model's
+// fixed DOFs, stay as in `pose`. With `refine_camera` the camera's pose is
+// refined from `camera.camera_from_world` too, and the shoulder width stays
+// as in the model (it sets the scale); otherwise the camera is taken as it
+// is and the shoulder width is fitted as well when both shoulders are given
+// and they determine it (1 px of error moving it by less than 2 %).
 struct LimbLengthFit {
   Model model;  // `model` with the fitted lengths
   // Upper arm, forearm, hand, shoulder width: factors on the model's.
   std::array<double, 4> scale{1, 1, 1, 1};
   std::array<bool, 4> fitted{};
   // The standard deviation of each fitted factor for 1 px of error on every
-  // joint coordinate (scale it by the clicks' error); 0 when not fitted.
+  // joint coordinate and the pose's prior; 0 when not fitted.
   std::array<double, 4> sd_1px{};
   // Both shoulders were given with the camera known, but they are too close
   // together in the image to fit their width, which was kept.
   bool shoulders_too_close = false;
   Eigen::Isometry3d camera_from_world = Eigen::Isometry3d::Identity();
+  Pose given_pose = Pose::Zero();  // `pose` as given
+  Pose pose = Pose::Zero();        // the fitted pose, within the joint limits
+  std::array<bool, kNumDofs> pose_fitted{};
   double rms_px = 0.0;
   double max_px = 0.0;
   int worst = -1;
@@ -83,6 +93,7 @@ struct LimbLengthFit {
 // Throws InputError naming `source` and `field` when no length can be
 // fitted or one comes out outside 0.6-1.6 times the model's.
 LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
+                             double pose_sd, double length_sd,
                              const Camera& camera, bool refine_camera,
                              std::span<const JointPixel> joints,
                              const std::string& source,

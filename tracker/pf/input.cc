@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <system_error>
@@ -272,6 +273,15 @@ InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
   init.fit_lengths = root.Bool("fit_lengths", false);
   if (init.fit_lengths && init.joints_px.empty()) {
     root.Fail("fit_lengths", "needs joints_px to fit the limb lengths to");
+  }
+  const double pose_sd_deg = root.Double("pose_sd_deg", 10.0);
+  if (!(pose_sd_deg >= 0.0 && pose_sd_deg <= 90.0)) {
+    root.Fail("pose_sd_deg", "must be in [0, 90] degrees");
+  }
+  init.pose_sd = pose_sd_deg * std::numbers::pi / 180.0;
+  init.length_sd = root.Double("length_sd", 0.0);
+  if (!(init.length_sd >= 0.0 && init.length_sd <= 1.0)) {
+    root.Fail("length_sd", "must be in [0, 1] (a fraction of the model's)");
   }
   root.CheckNoUnknownKeys();
   return init;

@@ -7,6 +7,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <optional>
@@ -70,8 +71,14 @@ struct InitSpec {
   // Image positions of arm joints in frame 0 (`joints_px`), for placing the
   // camera (camera_pose.h) or checking its pose; empty when not given.
   std::vector<JointPixel> joints_px;
-  // Fit the model's limb lengths to joints_px (`fit_lengths: true`).
+  // Fit the model's limb lengths to joints_px (`fit_lengths: true`), with
+  // the pose refined under a prior of this deviation (`pose_sd_deg`, radians
+  // here; 0 keeps the pose).
   bool fit_lengths = false;
+  double pose_sd = 10.0 * std::numbers::pi / 180.0;
+  // The relative deviation of the person's limb lengths from the model's
+  // before the fit (`length_sd`; 0: no prior).
+  double length_sd = 0.0;
 };
 
 InitSpec LoadInitFile(const std::string& path, const Camera& camera);

@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
@@ -172,17 +173,19 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
   }
 }
 
-// With `fit_lengths` in the init file: the model's limb lengths fitted to
-// its joints, with the camera's pose refined too when it was placed from
-// them.
+// With `fit_lengths` in the init file: the model's limb lengths and the
+// initial pose fitted to its joints, with the camera's pose refined too when
+// it was placed from them.
 void FitLengthsIfAsked(const InitSpec& init, const Flags& f,
                        TrackSetup* setup) {
   if (!init.fit_lengths) return;
   const bool refine_camera = setup->camera_pose_source == "joints_px";
-  const LimbLengthFit fit =
-      FitLimbLengths(setup->model, setup->initial, setup->camera, refine_camera,
-                     init.joints_px, f.init, "joints_px");
+  const LimbLengthFit fit = FitLimbLengths(
+      setup->model, setup->initial, init.pose_sd, init.length_sd, setup->camera,
+      refine_camera, init.joints_px, f.init, "joints_px");
   setup->model = fit.model;
+  const Pose given = setup->initial;
+  setup->initial = fit.pose;
   if (refine_camera) setup->camera.camera_from_world = fit.camera_from_world;
   setup->joints_rms_px = fit.rms_px;
   setup->model_source += " (limb lengths fitted)";
@@ -193,6 +196,31 @@ void FitLengthsIfAsked(const InitSpec& init, const Flags& f,
                    "qmocap-track: the shoulder width is kept as in the model: "
                    "the shoulders are too close together in the image to fit "
                    "it (1 px on them would move it by more than 2 %%)\n");
+    }
+    int moved = 0;
+    for (int d = 1; d < kNumDofs; ++d) {
+      if (std::abs(fit.pose[d] - given[d]) >
+          std::abs(fit.pose[moved] - given[moved])) {
+        moved = d;
+      }
+    }
+    std::fprintf(
+        stderr,
+        "qmocap-track: the joints move the initial pose by up to "
+        "%.1f deg (%s)\n",
+        std::abs(fit.pose[moved] - given[moved]) * 180.0 / std::numbers::pi,
+        std::string(kDofNames[moved]).c_str());
+    constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm",
+                                                   "hand", "shoulder width"};
+    for (int i = 0; i < 4; ++i) {
+      if (fit.fitted[i] && fit.sd_1px[i] > 0.05) {
+        std::fprintf(stderr,
+                     "qmocap-track: warning: the joints hardly determine the "
+                     "%s at this pose (1 px on them moves it by %.0f %%): the "
+                     "limb points out of the image plane; measure it or mark "
+                     "a frame where it lies across the image\n",
+                     kLimbs[i], 100.0 * fit.sd_1px[i]);
+      }
     }
     const ArmDims& arm = fit.model.arms[0];
     std::fprintf(stderr,
@@ -471,6 +499,16 @@ int Run(const Flags& f) {
         {"shoulder_width_m", 2.0 * setup.limb_fit->model.shoulder_half_width},
         {"rms_px", setup.limb_fit->rms_px},
         {"max_px", setup.limb_fit->max_px}};
+    nlohmann::json pose_deg, change_deg;
+    for (int d = 0; d < kNumDofs; ++d) {
+      const std::string name(kDofNames[d]);
+      constexpr double kToDeg = 180.0 / std::numbers::pi;
+      pose_deg[name] = setup.limb_fit->pose[d] * kToDeg;
+      change_deg[name] =
+          (setup.limb_fit->pose[d] - setup.limb_fit->given_pose[d]) * kToDeg;
+    }
+    run["limb_lengths"]["initial_pose_deg"] = pose_deg;
+    run["limb_lengths"]["pose_change_deg"] = change_deg;
   }
   if (setup.joints_rms_px)
     run["camera"]["joints_rms_px"] = *setup.joints_rms_px;

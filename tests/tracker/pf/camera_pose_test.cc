@@ -137,8 +137,9 @@ TEST(LimbLengths, ExactJointsGiveTheLengths) {
             FitCameraPose(Model{}, ArmsPose(), camera, joints, "i", "j")
                 .camera_from_world;
       }
-      const LimbLengthFit fit = FitLimbLengths(Model{}, ArmsPose(), start,
-                                               refine_camera, joints, "i", "j");
+      const LimbLengthFit fit =
+          FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0, start, refine_camera,
+                         joints, "i", "j");
       EXPECT_NEAR(fit.scale[0], 1.1, 1e-6) << at.name << refine_camera;
       EXPECT_NEAR(fit.scale[1], 0.92, 1e-6) << at.name << refine_camera;
       EXPECT_NEAR(fit.scale[2], 1.05, 1e-6) << at.name << refine_camera;
@@ -165,8 +166,8 @@ TEST(LimbLengths, ClickedJointsGiveTheLengthsClosely) {
                                          at.shoulders_end_on ? 1.0 : 1.08};
     const Model person = Scaled(truth[0], truth[1], truth[2], truth[3]);
     const auto joints = AllJoints(person, ArmsPose(), camera, 1.0, &rng);
-    const LimbLengthFit fit =
-        FitLimbLengths(Model{}, ArmsPose(), camera, false, joints, "i", "j");
+    const LimbLengthFit fit = FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0,
+                                             camera, false, joints, "i", "j");
     EXPECT_EQ(fit.fitted[3], !at.shoulders_end_on) << at.name;
     const std::array<double, 4> bound = {0.04, 0.08, 0.12, 0.04};
     for (int i = 0; i < 4; ++i) {
@@ -182,6 +183,57 @@ TEST(LimbLengths, ClickedJointsGiveTheLengthsClosely) {
   }
 }
 
+TEST(LimbLengths, AWrongPoseIsRefinedWithTheLengths) {
+  // The pose given 10 deg off on every DOF (alternating signs), the joints
+  // marked within 1 px.
+  const std::array<double, 4> truth = {1.1, 0.92, 1.05, 1.08};
+  const Model person = Scaled(truth[0], truth[1], truth[2], truth[3]);
+  Pose off = ArmsPose();
+  for (int d = 0; d < kNumDofs; ++d) off[d] += (d % 2 ? -10 : 10) * kDeg;
+  const double off_deg = (off - ArmsPose()).cwiseAbs().mean() / kDeg;
+  std::mt19937 rng(5);
+  double worst = 0.0, worst_with_prior = 0.0;  // relative error of a length
+  for (const Placement& at : kPlacements) {
+    const Camera camera = Camera::LookAt(640, 480, 525.0, at.eye, at.target,
+                                         Eigen::Vector3d::UnitY());
+    const auto joints = AllJoints(person, ArmsPose(), camera, 1.0, &rng);
+    // Held at the wrong pose the lengths cannot fit the joints (measured:
+    // 10-12 px RMS, factors up to 21 % off).
+    const LimbLengthFit held =
+        FitLimbLengths(Model{}, off, 0.0, 0.0, camera, false, joints, "i", "j");
+    EXPECT_GT(held.rms_px, 5.0) << at.name;
+    EXPECT_EQ(held.pose, off);
+    // Refined with them under a 10 deg prior, they do, and the pose comes
+    // nearer the truth (measured: 2.0-8.8 deg from it on average). How far
+    // each limb points out of the image plane trades off with its length,
+    // which the prior leaves open: the error of each factor was within 1.8
+    // times its sd_1px (up to 15 % for the forearm seen from the front, sd
+    // 12 %).
+    const LimbLengthFit fit = FitLimbLengths(Model{}, off, 10.0 * kDeg, 0.0,
+                                             camera, false, joints, "i", "j");
+    EXPECT_LT(fit.rms_px, 2.0) << at.name;
+    EXPECT_LT((fit.pose - ArmsPose()).cwiseAbs().mean() / kDeg, off_deg)
+        << at.name;
+    for (int i = 0; i < 4; ++i) {
+      if (!fit.fitted[i]) continue;
+      EXPECT_LT(std::abs(fit.scale[i] - truth[i]), 3.0 * fit.sd_1px[i])
+          << at.name << " limb " << i;
+    }
+    // A prior on the lengths as well holds the undetermined ones nearer the
+    // model's.
+    const LimbLengthFit with_prior = FitLimbLengths(
+        Model{}, off, 10.0 * kDeg, 0.1, camera, false, joints, "i", "j");
+    for (int i = 0; i < 3; ++i) {
+      worst = std::max(worst, std::abs(fit.scale[i] - truth[i]) / truth[i]);
+      worst_with_prior =
+          std::max(worst_with_prior,
+                   std::abs(with_prior.scale[i] - truth[i]) / truth[i]);
+    }
+  }
+  // Measured: 10.7 % instead of 15.5 % at worst over the placements.
+  EXPECT_LT(worst_with_prior, worst);
+}
+
 TEST(LimbLengths, UnfittableJointsAreRefused) {
   const Camera camera = Camera::Default();
   auto joints = AllJoints(Model{}, ArmsPose(), camera, 0.0, nullptr);
@@ -189,15 +241,15 @@ TEST(LimbLengths, UnfittableJointsAreRefused) {
   for (const JointPixel& j : joints) {
     if (j.joint == 0) shoulders.push_back(j);
   }
-  EXPECT_THROW(
-      FitLimbLengths(Model{}, ArmsPose(), camera, false, shoulders, "i", "j"),
-      InputError);
+  EXPECT_THROW(FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0, camera, false,
+                              shoulders, "i", "j"),
+               InputError);
   // Joints of a forearm twice as long as any model would allow.
   const auto long_arms =
       AllJoints(Scaled(1.0, 2.0, 1.0), ArmsPose(), camera, 0.0, nullptr);
   try {
-    FitLimbLengths(Model{}, ArmsPose(), camera, false, long_arms, "init.yaml",
-                   "joints_px");
+    FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0, camera, false, long_arms,
+                   "init.yaml", "joints_px");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("forearm"), std::string::npos)

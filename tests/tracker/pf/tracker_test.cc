@@ -453,6 +453,8 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
   }
   const std::string init = GroundTruthInit(ref_run) + joints.str();
   std::ofstream(Dir() / "init_fit.yaml") << init << "fit_lengths: true\n";
+  std::ofstream(Dir() / "init_fit_pose_kept.yaml")
+      << init << "fit_lengths: true\npose_sd_deg: 0\n";
   std::ofstream(Dir() / "init_no_fit.yaml") << init;
   // A model with 20 % longer forearms than the person's.
   Model wrong;
@@ -483,17 +485,33 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
   EXPECT_NEAR(run["limb_lengths"]["forearm_m"].get<double>(),
               Model{}.arms[0].forearm.length, 1e-6);
   EXPECT_LT(run["limb_lengths"]["rms_px"].get<double>(), 1e-4);
+  // Exact joints at the given pose: the pose, refined with the lengths,
+  // stays.
+  for (const auto& [dof, change] :
+       run["limb_lengths"]["pose_change_deg"].items()) {
+    EXPECT_LT(std::abs(change.get<double>()), 1e-4) << dof;
+  }
   EXPECT_GT(run["limb_lengths"]["sd_1px"][1].get<double>(), 0.0);
 
-  // The track is the one with a model file of the fitted lengths, bit for
-  // bit; without fit_lengths the same joints only check the camera.
+  // With the pose kept as given, the track is the one with a model file of
+  // the fitted lengths, bit for bit; without fit_lengths the same joints
+  // only check the camera.
+  const fs::path out_kept = Dir() / "out_fit_pose_kept";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + out_kept.string() + model +
+                     " --init " + (Dir() / "init_fit_pose_kept.yaml").string() +
+                     kFlags + " --force"),
+            0);
+  const auto kept = nlohmann::json::parse(ReadText(
+      out_kept / "run.json"))["limb_lengths"]["scale"]
+                        .get<std::vector<double>>();
+  ASSERT_EQ(kept.size(), 4u);
   Model fitted_model = wrong;
   for (ArmDims& arm : fitted_model.arms) {
-    arm.upper_arm.length *= scale[0];
-    arm.forearm.length *= scale[1];
-    arm.hand.length *= scale[2];
+    arm.upper_arm.length *= kept[0];
+    arm.forearm.length *= kept[1];
+    arm.hand.length *= kept[2];
   }
-  fitted_model.shoulder_half_width *= scale[3];
+  fitted_model.shoulder_half_width *= kept[3];
   YAML::Emitter fitted_yaml;
   EmitModel(fitted_model, &fitted_yaml);
   std::ofstream(Dir() / "model_fitted.yaml") << fitted_yaml.c_str() << "\n";
@@ -503,7 +521,7 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
                (Dir() / "model_fitted.yaml").string() + " --init " +
                (Dir() / "init_no_fit.yaml").string() + kFlags + " --force"),
       0);
-  EXPECT_EQ(ReadText(out / "estimate.csv"),
+  EXPECT_EQ(ReadText(out_kept / "estimate.csv"),
             ReadText(out_file / "estimate.csv"));
   const fs::path out_no_fit = Dir() / "out_no_fit";
   ASSERT_EQ(RunTrack(Seq().string() + " -o " + out_no_fit.string() + model +
@@ -513,7 +531,7 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
   const auto no_fit = nlohmann::json::parse(ReadText(out_no_fit / "run.json"));
   EXPECT_FALSE(no_fit.contains("limb_lengths"));
   EXPECT_EQ(no_fit["model_source"], "--model");
-  EXPECT_NE(ReadText(out / "estimate.csv"),
+  EXPECT_NE(ReadText(out_kept / "estimate.csv"),
             ReadText(out_no_fit / "estimate.csv"));
 
   // fit_lengths without joints: exit 2, naming the key.
