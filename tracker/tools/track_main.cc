@@ -131,7 +131,9 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
       std::fprintf(stderr,
                    "qmocap-track: note: the camera pose of %s puts the %d "
                    "joints of %s %.1f px (RMS) from where frame 0 has them\n",
-                   f.camera.c_str(), n, f.init.c_str(), *setup->joints_rms_px);
+                   f.camera.empty() ? setup->camera_pose_source.c_str()
+                                    : f.camera.c_str(),
+                   n, f.init.c_str(), *setup->joints_rms_px);
     }
     return;
   }
