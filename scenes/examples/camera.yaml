@@ -20,3 +20,8 @@ look_at:
 # (K above is then the calibrated camera matrix). The frames are undistorted
 # before tracking.
 # distortion: [-0.3, 0.1, 0.001, -0.001, -0.02]
+# Without a pose (no look_at or camera_from_world) the camera is placed from
+# the init file's joints_px; how it is turned, if known, then helps:
+# tilt_deg: 0       # downward tilt of the optical axis (0: level)
+# roll_deg: 0       # the image rows' angle from horizontal, + rising right
+# tilt_sd_deg: 3    # how sure, degrees

@@ -18,12 +18,14 @@ pose_deg:
 hand_rect:
   right: [228, 380, 10, 10]
   left: [402, 380, 10, 10]
-# Optional, with joints_px: fit the model's upper arm, forearm and hand
-# lengths (and, with the camera's pose given, the shoulder width) to the
-# joints, refining the pose above with them within about pose_sd_deg; mark
-# the hand tips too (docs/tracker.md, "Init file").
-# fit_lengths: true
+# With joints_px (below), the pose above is fitted to them within about
+# pose_sd_deg (default 10; 0 keeps it as given, for a pose known exactly),
+# with the camera when it is placed from them. Optionally fit the model's
+# upper arm, forearm and hand lengths (and, with the camera's pose given, the
+# shoulder width) too; mark the hand tips then (docs/tracker.md, "Init
+# file").
 # pose_sd_deg: 10
+# fit_lengths: true
 # Optional: joint centres in pixels of the first frame, any of {r,l}_shoulder,
 # _elbow, _wrist, _hand_tip. With a camera file that gives no pose
 # (camera_from_world, look_at) the camera is placed from them (at least 4);

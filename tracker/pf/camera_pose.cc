@@ -45,6 +45,10 @@ struct Problem {
   double pose_sd = 1.0;
   // With length_sd > 0 the free scales are held near 1 the same way.
   double length_sd = 0.0;
+  // The camera's tilt and roll held near level's while it is free.
+  std::optional<LevelPrior> level;
+
+  int NumLevelPriors() const { return camera_free && level ? 2 : 0; }
   // The joints' body-frame positions while the lengths and pose are fixed.
   std::vector<Eigen::Vector3d> world;
 
@@ -64,7 +68,7 @@ struct Problem {
   }
   int NumResiduals() const {
     return 2 * static_cast<int>(joints.size()) + NumPoseFree() +
-           NumScalePriors();
+           NumScalePriors() + NumLevelPriors();
   }
   int NumFree() const {
     int n = camera_free ? 6 : 0;
@@ -114,6 +118,14 @@ bool Residuals(const Problem& p, const Params& x, Eigen::VectorXd* res) {
     for (int i = 0; i < 4; ++i) {
       if (p.scale_free[i]) (*res)[k++] = (x.scale[i] - 1.0) / p.length_sd;
     }
+  }
+  if (p.NumLevelPriors() > 0) {
+    // Rows of r: the camera's x (image right) and z (optical axis) in the
+    // world; world up is +y.
+    const double tilt = std::asin(std::clamp(-x.r(2, 1), -1.0, 1.0));
+    const double roll = std::asin(std::clamp(x.r(0, 1), -1.0, 1.0));
+    (*res)[k++] = (tilt - p.level->tilt) / p.level->sd;
+    (*res)[k++] = (roll - p.level->roll) / p.level->sd;
   }
   return true;
 }
@@ -253,8 +265,8 @@ std::string JointPixelName(Side side, int joint) {
 CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
                             const Camera& intrinsics,
                             std::span<const JointPixel> joints,
-                            const std::string& source,
-                            const std::string& field) {
+                            const std::string& source, const std::string& field,
+                            const std::optional<LevelPrior>& level) {
   if (joints.size() < 4) {
     throw InputError(source, field,
                      "needs at least 4 joints to place the camera, got " +
@@ -265,6 +277,7 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   p.pose = pose;
   p.joints.assign(joints.begin(), joints.end());
   p.K = intrinsics.K;
+  if (level && level->sd > 0.0) p.level = level;
   p.world = JointPositions(model, pose, joints, Eigen::Vector4d::Ones());
   const int n = static_cast<int>(p.world.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -346,11 +359,20 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   CameraPoseFit out;
   out.camera_from_world.linear() = fits[0].r;
   out.camera_from_world.translation() = fits[0].t;
-  out.rms_px = std::sqrt(fits[0].cost / n);
+  // The joints' part of a fit's cost, without the level prior's.
+  const auto rms_px = [&](const Fit& fit) {
+    Params x;
+    x.r = fit.r;
+    x.t = fit.t;
+    Eigen::VectorXd res;
+    Residuals(p, x, &res);
+    return std::sqrt(res.head(2 * n).squaredNorm() / n);
+  };
+  out.rms_px = rms_px(fits[0]);
   out.runner_up_rms_px = kInf;
   for (std::size_t i = 1; i < fits.size(); ++i) {
     if (RotationAngle(fits[i].r, fits[0].r) > 10.0 * kDeg) {
-      out.runner_up_rms_px = std::sqrt(fits[i].cost / n);
+      out.runner_up_rms_px = rms_px(fits[i]);
       break;
     }
   }
@@ -361,14 +383,17 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   return out;
 }
 
-LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
-                             double pose_sd, double length_sd,
-                             const Camera& camera, bool refine_camera,
-                             std::span<const JointPixel> joints,
-                             const std::string& source,
-                             const std::string& field) {
+JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
+                     const JointFitOptions& options,
+                     std::span<const JointPixel> joints,
+                     const std::string& source, const std::string& field) {
+  const double pose_sd = options.pose_sd;
+  const bool refine_camera = options.refine_camera;
   Problem p;
-  p.length_sd = length_sd;
+  p.length_sd = options.lengths ? options.length_sd : 0.0;
+  if (refine_camera && options.level && options.level->sd > 0.0) {
+    p.level = options.level;
+  }
   p.model = &model;
   p.pose = pose;
   p.joints.assign(joints.begin(), joints.end());
@@ -378,7 +403,7 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
   std::array<bool, 2> shoulder{};
   for (const JointPixel& j : joints) {
     if (j.joint >= 1) {
-      p.scale_free[j.joint - 1] = true;
+      p.scale_free[j.joint - 1] = options.lengths;
       // The joints of an arm beyond its shoulder move with its DOFs.
       if (pose_sd > 0.0) {
         const int first = FirstDof(j.side);
@@ -389,8 +414,10 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
     }
     if (j.joint == 0) shoulder[static_cast<int>(j.side)] = true;
   }
-  p.scale_free[3] = !refine_camera && shoulder[0] && shoulder[1];
-  if (!p.scale_free[0] && !p.scale_free[1] && !p.scale_free[2]) {
+  p.scale_free[3] =
+      options.lengths && !refine_camera && shoulder[0] && shoulder[1];
+  if (options.lengths && !p.scale_free[0] && !p.scale_free[1] &&
+      !p.scale_free[2]) {
     throw InputError(source, field,
                      "fitting the limb lengths needs an elbow, wrist or hand "
                      "tip among the joints");
@@ -400,8 +427,9 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
   const int unheld = p.NumFree() - p.NumPoseFree() - p.NumScalePriors();
   if (static_cast<int>(joints.size()) * 2 < unheld + 2) {
     throw InputError(source, field,
-                     "too few joints to fit the limb lengths" +
-                         std::string(refine_camera ? " and the camera" : ""));
+                     std::string("too few joints to fit the ") +
+                         (options.lengths ? "limb lengths" : "pose") +
+                         (refine_camera ? " and the camera" : ""));
   }
   Params start;
   start.r = camera.camera_from_world.linear();
@@ -425,7 +453,7 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
   }
   constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm", "hand",
                                                  "shoulder width"};
-  LimbLengthFit out;
+  JointFit out;
   out.model = model;
   out.shoulders_too_close = shoulders_too_close;
   for (int i = 0; i < 4; ++i) {
@@ -451,6 +479,7 @@ LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
   out.given_pose = pose;
   out.pose = model.Clamp(x.pose);
   out.pose_fitted = p.pose_free;
+  out.camera_refined = refine_camera;
   Eigen::VectorXd res;
   Residuals(p, x, &res);
   const int n = static_cast<int>(joints.size());

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -45,32 +46,62 @@ struct CameraPoseFit {
   double runner_up_rms_px = 0.0;
 };
 
+// What is known of how the camera is turned about the horizontal, for
+// placing it from joints: the downward tilt of its optical axis and the
+// roll of its image rows (positive when a row rises to the right), radians,
+// each within about `sd`. World up is +y of the body frame.
+struct LevelPrior {
+  double tilt = 0.0;
+  double roll = 0.0;
+  double sd = 0.0;
+};
+
 // At least 4 joints, not all on one line in space. Throws InputError naming
 // `source` and `field` when there are too few or they are degenerate.
+// With `level` the tilt and roll are held near its by a Gaussian prior.
 CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
                             const Camera& intrinsics,
                             std::span<const JointPixel> joints,
-                            const std::string& source,
-                            const std::string& field);
+                            const std::string& source, const std::string& field,
+                            const std::optional<LevelPrior>& level = {});
 
-// The limb lengths of the person, from the same joints: the upper arm,
-// forearm and hand lengths of `model` scaled (one factor per limb, the same
-// on both arms) so that the model projects its joints onto `joints` through
-// `camera`. A limb's length is fitted only when the joint at its distal end
-// is given (elbow: upper arm, wrist: forearm, hand tip: hand). The pose is
-// fitted with them, held near `pose` by a Gaussian prior of deviation
-// `pose_sd` (radians; 0 keeps it as it is): a limb's length and how far it
-// points out of the image plane trade off in one view, so a length fitted at
-// a wrong pose would be wrong, and the prior settles what the image cannot.
-// With `length_sd` > 0 the factors have a prior too, N(1, length_sd^2), so
-// that a length the joints do not determine stays near the model's.
-// The DOFs of an arm without a joint beyond its shoulder, and the model's
-// fixed DOFs, stay as in `pose`. With `refine_camera` the camera's pose is
-// refined from `camera.camera_from_world` too, and the shoulder width stays
-// as in the model (it sets the scale); otherwise the camera is taken as it
-// is and the shoulder width is fitted as well when both shoulders are given
-// and they determine it (1 px of error moving it by less than 2 %).
-struct LimbLengthFit {
+// How FitToJoints fits.
+struct JointFitOptions {
+  bool lengths = true;  // fit the limb lengths (see below)
+  // The pose's prior deviation from the given pose, radians; 0 holds it.
+  double pose_sd = 0.0;
+  // The lengths' prior relative deviation from the model's; 0: none.
+  double length_sd = 0.0;
+  bool refine_camera = false;
+  std::optional<LevelPrior> level;  // with refine_camera
+};
+
+// The model fitted to the same joints by Levenberg-Marquardt: its pose, its
+// limb lengths and the camera's pose, as `options` says.
+//
+// The lengths: the upper arm, forearm and hand lengths of `model` scaled
+// (one factor per limb, the same on both arms) so that the model projects
+// its joints onto `joints` through `camera`. A limb's length is fitted only
+// when the joint at its distal end is given (elbow: upper arm, wrist:
+// forearm, hand tip: hand). A limb's length and how far it points out of
+// the image plane trade off in one view, so a length fitted at a wrong pose
+// would be wrong: fit the pose with them (pose_sd > 0), and the prior
+// settles what the image cannot. With length_sd > 0 the factors have a
+// prior too, N(1, length_sd^2), so that a length the joints do not
+// determine stays near the model's.
+//
+// The pose, held near `pose` by a Gaussian prior of deviation pose_sd: the
+// DOFs of an arm without a joint beyond its shoulder, and the model's fixed
+// DOFs, stay as in `pose`.
+//
+// The camera: with refine_camera its pose is refined from
+// `camera.camera_from_world`, and the shoulder width stays as in the model
+// (it sets the scale); a camera's tilt against the arms' flexion is what one
+// view tells least, which `level` settles. Otherwise the camera is taken as
+// it is and, with the lengths, the shoulder width is fitted as well when
+// both shoulders are given and they determine it (1 px of error moving it by
+// less than 2 %).
+struct JointFit {
   Model model;  // `model` with the fitted lengths
   // Upper arm, forearm, hand, shoulder width: factors on the model's.
   std::array<double, 4> scale{1, 1, 1, 1};
@@ -85,6 +116,7 @@ struct LimbLengthFit {
   Pose given_pose = Pose::Zero();  // `pose` as given
   Pose pose = Pose::Zero();        // the fitted pose, within the joint limits
   std::array<bool, kNumDofs> pose_fitted{};
+  bool camera_refined = false;
   double rms_px = 0.0;
   double max_px = 0.0;
   int worst = -1;
@@ -92,12 +124,10 @@ struct LimbLengthFit {
 
 // Throws InputError naming `source` and `field` when no length can be
 // fitted or one comes out outside 0.6-1.6 times the model's.
-LimbLengthFit FitLimbLengths(const Model& model, const Pose& pose,
-                             double pose_sd, double length_sd,
-                             const Camera& camera, bool refine_camera,
-                             std::span<const JointPixel> joints,
-                             const std::string& source,
-                             const std::string& field);
+JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
+                     const JointFitOptions& options,
+                     std::span<const JointPixel> joints,
+                     const std::string& source, const std::string& field);
 
 }  // namespace qmocap::pf
 

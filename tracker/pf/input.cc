@@ -300,6 +300,23 @@ CameraFile LoadCameraFileStrict(const std::string& path) {
              "k6 [s1 s2 s3 s4]]], OpenCV's order), got " +
                  std::to_string(n));
   }
+  if (map.Has("tilt_deg") || map.Has("roll_deg") || map.Has("tilt_sd_deg")) {
+    constexpr double kRad = std::numbers::pi / 180.0;
+    LevelPrior level;
+    level.tilt = map.Double("tilt_deg", 0.0) * kRad;
+    level.roll = map.Double("roll_deg", 0.0) * kRad;
+    level.sd = map.Double("tilt_sd_deg", 3.0) * kRad;
+    if (!(std::abs(level.tilt) <= 89.0 * kRad)) {
+      map.Fail("tilt_deg", "must be within [-89, 89] degrees");
+    }
+    if (!(std::abs(level.roll) <= 89.0 * kRad)) {
+      map.Fail("roll_deg", "must be within [-89, 89] degrees");
+    }
+    if (!(level.sd > 0.0 && level.sd <= 45.0 * kRad)) {
+      map.Fail("tilt_sd_deg", "must be in (0, 45] degrees");
+    }
+    file.level = level;
+  }
   for (const char* key : {"width", "height"}) {
     if (!map.Has(key)) map.Fail(key, "is required");
   }
@@ -309,6 +326,13 @@ CameraFile LoadCameraFileStrict(const std::string& path) {
     }
   }
   file.has_pose = map.Has("camera_from_world") || map.Has("look_at");
+  if (file.has_pose && file.level) {
+    map.Fail(map.Has("tilt_deg")   ? "tilt_deg"
+             : map.Has("roll_deg") ? "roll_deg"
+                                   : "tilt_sd_deg",
+             "is for a camera placed from the init file's joints_px; this "
+             "file gives the camera's pose");
+  }
   file.camera = ParseCamera(map);
   file.camera.Check(path);
   return file;

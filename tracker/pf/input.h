@@ -95,6 +95,9 @@ struct CameraFile {
   Camera camera;
   std::vector<double> distortion;  // empty when the file gives none
   bool has_pose = true;
+  // `tilt_deg`, `roll_deg`, `tilt_sd_deg`: how the camera is turned, for
+  // placing it from joints; only without a pose.
+  std::optional<LevelPrior> level;
 };
 CameraFile LoadCameraFileStrict(const std::string& path);
 

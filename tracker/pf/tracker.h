@@ -56,7 +56,7 @@ struct TrackSetup {
   // The limb-length factors fitted to the init file's joints (upper arm,
   // forearm, hand, shoulder width; camera_pose.h), when it asked for them. For
   // run.json.
-  std::optional<LimbLengthFit> limb_fit;
+  std::optional<JointFit> joint_fit;
   std::string model_source = "sequence.yaml";
   std::optional<double> joints_rms_px;
 };

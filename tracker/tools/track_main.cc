@@ -115,8 +115,19 @@ nlohmann::json CameraJson(const Camera& c, const std::string& pose_source) {
 
 // With the init file's joints of frame 0: places the camera from them when
 // the camera file gives no pose, otherwise says how well its pose fits them.
+// The largest RMS error of joints that a fit may leave (pixels).
+double JointsLimitPx(const Camera& camera) {
+  return std::max(10.0, 0.03 * std::hypot(camera.width, camera.height));
+}
+
+// Whether the init file asks for the model to be fitted to its joints.
+bool FitsToJoints(const InitSpec& init) {
+  return !init.joints_px.empty() && (init.fit_lengths || init.pose_sd > 0.0);
+}
+
 void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
-                        const Flags& f, TrackSetup* setup) {
+                        const std::optional<LevelPrior>& level, const Flags& f,
+                        TrackSetup* setup) {
   const int n = static_cast<int>(init.joints_px.size());
   if (camera_has_pose) {
     const Kinematics kin = ForwardKinematics(setup->model, setup->initial);
@@ -139,11 +150,11 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
   }
   const CameraPoseFit fit =
       FitCameraPose(setup->model, setup->initial, setup->camera, init.joints_px,
-                    f.init, "joints_px");
+                    f.init, "joints_px", level);
   const JointPixel& worst = init.joints_px[fit.worst];
-  const double limit = std::max(
-      10.0, 0.03 * std::hypot(setup->camera.width, setup->camera.height));
-  if (fit.rms_px > limit) {
+  const double limit = JointsLimitPx(setup->camera);
+  // With the pose fitted next, its fit is what must meet the limit.
+  if (fit.rms_px > limit && !FitsToJoints(init)) {
     char msg[320];
     std::snprintf(msg, sizeof(msg),
                   "do not fit the model at the init pose: the best camera "
@@ -175,67 +186,88 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
   }
 }
 
-// With `fit_lengths` in the init file: the model's limb lengths and the
-// initial pose fitted to its joints, with the camera's pose refined too when
-// it was placed from them.
-void FitLengthsIfAsked(const InitSpec& init, const Flags& f,
-                       TrackSetup* setup) {
-  if (!init.fit_lengths) return;
-  const bool refine_camera = setup->camera_pose_source == "joints_px";
-  const LimbLengthFit fit = FitLimbLengths(
-      setup->model, setup->initial, init.pose_sd, init.length_sd, setup->camera,
-      refine_camera, init.joints_px, f.init, "joints_px");
-  setup->model = fit.model;
+// With joints in the init file and `pose_sd_deg` > 0 (the default) or
+// `fit_lengths`: the initial pose, and the limb lengths when asked, fitted to
+// them, with the camera's pose refined too when it was placed from them.
+void FitToJointsIfAsked(const InitSpec& init,
+                        const std::optional<LevelPrior>& level, const Flags& f,
+                        TrackSetup* setup) {
+  if (!FitsToJoints(init)) return;
+  JointFitOptions options;
+  options.lengths = init.fit_lengths;
+  options.pose_sd = init.pose_sd;
+  options.length_sd = init.length_sd;
+  options.refine_camera = setup->camera_pose_source == "joints_px";
+  options.level = level;
+  const JointFit fit =
+      FitToJoints(setup->model, setup->initial, setup->camera, options,
+                  init.joints_px, f.init, "joints_px");
+  const double limit = JointsLimitPx(setup->camera);
+  if (fit.rms_px > limit) {
+    const JointPixel& worst = init.joints_px[fit.worst];
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+                  "do not fit the model: the best pose%s leaves %.1f px RMS "
+                  "(%s %.1f px off; at most %.0f px accepted); check the "
+                  "joints, the pose and --model",
+                  options.refine_camera ? " and camera" : "", fit.rms_px,
+                  JointPixelName(worst.side, worst.joint).c_str(), fit.max_px,
+                  limit);
+    throw InputError(f.init, "joints_px", msg);
+  }
+  if (options.lengths) {
+    setup->model = fit.model;
+    setup->model_source += " (limb lengths fitted)";
+  }
   const Pose given = setup->initial;
   setup->initial = fit.pose;
-  if (refine_camera) setup->camera.camera_from_world = fit.camera_from_world;
-  setup->joints_rms_px = fit.rms_px;
-  setup->model_source += " (limb lengths fitted)";
-  setup->limb_fit = fit;
-  if (!f.quiet) {
-    if (fit.shoulders_too_close) {
-      std::fprintf(stderr,
-                   "qmocap-track: the shoulder width is kept as in the model: "
-                   "the shoulders are too close together in the image to fit "
-                   "it (1 px on them would move it by more than 2 %%)\n");
-    }
-    int moved = 0;
-    for (int d = 1; d < kNumDofs; ++d) {
-      if (std::abs(fit.pose[d] - given[d]) >
-          std::abs(fit.pose[moved] - given[moved])) {
-        moved = d;
-      }
-    }
-    std::fprintf(
-        stderr,
-        "qmocap-track: the joints move the initial pose by up to "
-        "%.1f deg (%s)\n",
-        std::abs(fit.pose[moved] - given[moved]) * 180.0 / std::numbers::pi,
-        std::string(kDofNames[moved]).c_str());
-    constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm",
-                                                   "hand", "shoulder width"};
-    for (int i = 0; i < 4; ++i) {
-      if (fit.fitted[i] && fit.sd_1px[i] > 0.05) {
-        std::fprintf(stderr,
-                     "qmocap-track: warning: the joints hardly determine the "
-                     "%s at this pose (1 px on them moves it by %.0f %%): the "
-                     "limb points out of the image plane; measure it or mark "
-                     "a frame where it lies across the image\n",
-                     kLimbs[i], 100.0 * fit.sd_1px[i]);
-      }
-    }
-    const ArmDims& arm = fit.model.arms[0];
-    std::fprintf(stderr,
-                 "qmocap-track: fitted the limb lengths to the %zu joints: "
-                 "upper arm %.3f m (x%.3f), forearm %.3f m (x%.3f), hand "
-                 "%.3f m (x%.3f), shoulder width %.3f m (x%.3f)%s, %.1f px "
-                 "RMS\n",
-                 init.joints_px.size(), arm.upper_arm.length, fit.scale[0],
-                 arm.forearm.length, fit.scale[1], arm.hand.length,
-                 fit.scale[2], 2.0 * fit.model.shoulder_half_width,
-                 fit.scale[3], refine_camera ? ", camera refined" : "",
-                 fit.rms_px);
+  if (options.refine_camera) {
+    setup->camera.camera_from_world = fit.camera_from_world;
   }
+  setup->joints_rms_px = fit.rms_px;
+  setup->joint_fit = fit;
+  if (f.quiet) return;
+  int moved = 0;
+  for (int d = 1; d < kNumDofs; ++d) {
+    if (std::abs(fit.pose[d] - given[d]) >
+        std::abs(fit.pose[moved] - given[moved])) {
+      moved = d;
+    }
+  }
+  std::fprintf(
+      stderr,
+      "qmocap-track: fitted the initial pose%s to the %zu joints: moved by up "
+      "to %.1f deg (%s), %.1f px RMS\n",
+      options.refine_camera ? " and the camera" : "", init.joints_px.size(),
+      std::abs(fit.pose[moved] - given[moved]) * 180.0 / std::numbers::pi,
+      std::string(kDofNames[moved]).c_str(), fit.rms_px);
+  if (!options.lengths) return;
+  if (fit.shoulders_too_close) {
+    std::fprintf(stderr,
+                 "qmocap-track: the shoulder width is kept as in the model: "
+                 "the shoulders are too close together in the image to fit "
+                 "it (1 px on them would move it by more than 2 %%)\n");
+  }
+  constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm", "hand",
+                                                 "shoulder width"};
+  for (int i = 0; i < 4; ++i) {
+    if (fit.fitted[i] && fit.sd_1px[i] > 0.05) {
+      std::fprintf(stderr,
+                   "qmocap-track: warning: the joints hardly determine the "
+                   "%s at this pose (1 px on them moves it by %.0f %%): the "
+                   "limb points out of the image plane; measure it or mark "
+                   "a frame where it lies across the image\n",
+                   kLimbs[i], 100.0 * fit.sd_1px[i]);
+    }
+  }
+  const ArmDims& arm = fit.model.arms[0];
+  std::fprintf(stderr,
+               "qmocap-track: fitted limb lengths: upper arm %.3f m (x%.3f), "
+               "forearm %.3f m (x%.3f), hand %.3f m (x%.3f), shoulder width "
+               "%.3f m (x%.3f)\n",
+               arm.upper_arm.length, fit.scale[0], arm.forearm.length,
+               fit.scale[1], arm.hand.length, fit.scale[2],
+               2.0 * fit.model.shoulder_half_width, fit.scale[3]);
 }
 
 TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
@@ -269,8 +301,10 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
     setup.initial = init.pose;
     setup.hand_rect = init.hand_rect;
     setup.init_source = "init file";
-    if (!init.joints_px.empty()) PlaceOrCheckCamera(init, true, f, &setup);
-    FitLengthsIfAsked(init, f, &setup);
+    if (!init.joints_px.empty()) {
+      PlaceOrCheckCamera(init, true, std::nullopt, f, &setup);
+    }
+    FitToJointsIfAsked(init, std::nullopt, f, &setup);
   } else {
     // The manual initialisation of section V, taken from the ground truth:
     // frame 0 of groundtruth.csv and nothing else of it.
@@ -340,9 +374,10 @@ TrackSetup SetupFromVideo(const Flags& f) {
     setup.lens_distortion = lens.coefficients();
   }
   if (!init.joints_px.empty()) {
-    PlaceOrCheckCamera(init, camera_file.has_pose, f, &setup);
+    PlaceOrCheckCamera(init, camera_file.has_pose, camera_file.level, f,
+                       &setup);
   }
-  FitLengthsIfAsked(init, f, &setup);
+  FitToJointsIfAsked(init, camera_file.level, f, &setup);
   std::error_code ec;
   if (fs::is_directory(f.input, ec)) {
     setup.frames =
@@ -488,29 +523,36 @@ int Run(const Flags& f) {
   run["camera"] = CameraJson(setup.camera, setup.camera_pose_source);
   run["init_source"] = setup.init_source;
   run["model_source"] = setup.model_source;
-  if (setup.limb_fit) {
-    const ArmDims& arm = setup.limb_fit->model.arms[0];
-    run["limb_lengths"] = {
-        {"scale", setup.limb_fit->scale},
-        {"fitted", setup.limb_fit->fitted},
-        {"sd_1px", setup.limb_fit->sd_1px},
-        {"shoulders_too_close", setup.limb_fit->shoulders_too_close},
-        {"upper_arm_m", arm.upper_arm.length},
-        {"forearm_m", arm.forearm.length},
-        {"hand_m", arm.hand.length},
-        {"shoulder_width_m", 2.0 * setup.limb_fit->model.shoulder_half_width},
-        {"rms_px", setup.limb_fit->rms_px},
-        {"max_px", setup.limb_fit->max_px}};
+  if (setup.joint_fit) {
+    const JointFit& fit = *setup.joint_fit;
     nlohmann::json pose_deg, change_deg;
     for (int d = 0; d < kNumDofs; ++d) {
       const std::string name(kDofNames[d]);
       constexpr double kToDeg = 180.0 / std::numbers::pi;
-      pose_deg[name] = setup.limb_fit->pose[d] * kToDeg;
-      change_deg[name] =
-          (setup.limb_fit->pose[d] - setup.limb_fit->given_pose[d]) * kToDeg;
+      pose_deg[name] = fit.pose[d] * kToDeg;
+      change_deg[name] = (fit.pose[d] - fit.given_pose[d]) * kToDeg;
     }
-    run["limb_lengths"]["initial_pose_deg"] = pose_deg;
-    run["limb_lengths"]["pose_change_deg"] = change_deg;
+    run["initial_pose_fit"] = {{"initial_pose_deg", pose_deg},
+                               {"pose_change_deg", change_deg},
+                               {"pose_fitted", fit.pose_fitted},
+                               {"camera_refined", fit.camera_refined},
+                               {"rms_px", fit.rms_px},
+                               {"max_px", fit.max_px}};
+    if (std::any_of(fit.fitted.begin(), fit.fitted.end(),
+                    [](bool b) { return b; })) {
+      const ArmDims& arm = fit.model.arms[0];
+      run["limb_lengths"] = {
+          {"scale", fit.scale},
+          {"fitted", fit.fitted},
+          {"sd_1px", fit.sd_1px},
+          {"shoulders_too_close", fit.shoulders_too_close},
+          {"upper_arm_m", arm.upper_arm.length},
+          {"forearm_m", arm.forearm.length},
+          {"hand_m", arm.hand.length},
+          {"shoulder_width_m", 2.0 * fit.model.shoulder_half_width},
+          {"rms_px", fit.rms_px},
+          {"max_px", fit.max_px}};
+    }
   }
   if (setup.joints_rms_px)
     run["camera"]["joints_rms_px"] = *setup.joints_rms_px;

@@ -101,6 +101,18 @@ TEST(CameraPose, ClickedJointsGiveTheCameraClosely) {
   }
 }
 
+// FitToJoints fitting the lengths, with the pose held (pose_sd 0) or not.
+JointFit FitLengths(const Model& model, const Pose& pose, double pose_sd,
+                    double length_sd, const Camera& camera, bool refine_camera,
+                    std::span<const JointPixel> joints,
+                    const std::string& source, const std::string& field) {
+  JointFitOptions options;
+  options.pose_sd = pose_sd;
+  options.length_sd = length_sd;
+  options.refine_camera = refine_camera;
+  return FitToJoints(model, pose, camera, options, joints, source, field);
+}
+
 // All four joints of both arms.
 std::vector<JointPixel> AllJoints(const Model& model, const Pose& pose,
                                   const Camera& camera, double noise_px,
@@ -137,9 +149,8 @@ TEST(LimbLengths, ExactJointsGiveTheLengths) {
             FitCameraPose(Model{}, ArmsPose(), camera, joints, "i", "j")
                 .camera_from_world;
       }
-      const LimbLengthFit fit =
-          FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0, start, refine_camera,
-                         joints, "i", "j");
+      const JointFit fit = FitLengths(Model{}, ArmsPose(), 0.0, 0.0, start,
+                                      refine_camera, joints, "i", "j");
       EXPECT_NEAR(fit.scale[0], 1.1, 1e-6) << at.name << refine_camera;
       EXPECT_NEAR(fit.scale[1], 0.92, 1e-6) << at.name << refine_camera;
       EXPECT_NEAR(fit.scale[2], 1.05, 1e-6) << at.name << refine_camera;
@@ -166,8 +177,8 @@ TEST(LimbLengths, ClickedJointsGiveTheLengthsClosely) {
                                          at.shoulders_end_on ? 1.0 : 1.08};
     const Model person = Scaled(truth[0], truth[1], truth[2], truth[3]);
     const auto joints = AllJoints(person, ArmsPose(), camera, 1.0, &rng);
-    const LimbLengthFit fit = FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0,
-                                             camera, false, joints, "i", "j");
+    const JointFit fit = FitLengths(Model{}, ArmsPose(), 0.0, 0.0, camera,
+                                    false, joints, "i", "j");
     EXPECT_EQ(fit.fitted[3], !at.shoulders_end_on) << at.name;
     const std::array<double, 4> bound = {0.04, 0.08, 0.12, 0.04};
     for (int i = 0; i < 4; ++i) {
@@ -199,8 +210,8 @@ TEST(LimbLengths, AWrongPoseIsRefinedWithTheLengths) {
     const auto joints = AllJoints(person, ArmsPose(), camera, 1.0, &rng);
     // Held at the wrong pose the lengths cannot fit the joints (measured:
     // 10-12 px RMS, factors up to 21 % off).
-    const LimbLengthFit held =
-        FitLimbLengths(Model{}, off, 0.0, 0.0, camera, false, joints, "i", "j");
+    const JointFit held =
+        FitLengths(Model{}, off, 0.0, 0.0, camera, false, joints, "i", "j");
     EXPECT_GT(held.rms_px, 5.0) << at.name;
     EXPECT_EQ(held.pose, off);
     // Refined with them under a 10 deg prior, they do, and the pose comes
@@ -209,8 +220,8 @@ TEST(LimbLengths, AWrongPoseIsRefinedWithTheLengths) {
     // which the prior leaves open: the error of each factor was within 1.8
     // times its sd_1px (up to 15 % for the forearm seen from the front, sd
     // 12 %).
-    const LimbLengthFit fit = FitLimbLengths(Model{}, off, 10.0 * kDeg, 0.0,
-                                             camera, false, joints, "i", "j");
+    const JointFit fit = FitLengths(Model{}, off, 10.0 * kDeg, 0.0, camera,
+                                    false, joints, "i", "j");
     EXPECT_LT(fit.rms_px, 2.0) << at.name;
     EXPECT_LT((fit.pose - ArmsPose()).cwiseAbs().mean() / kDeg, off_deg)
         << at.name;
@@ -221,8 +232,8 @@ TEST(LimbLengths, AWrongPoseIsRefinedWithTheLengths) {
     }
     // A prior on the lengths as well holds the undetermined ones nearer the
     // model's.
-    const LimbLengthFit with_prior = FitLimbLengths(
-        Model{}, off, 10.0 * kDeg, 0.1, camera, false, joints, "i", "j");
+    const JointFit with_prior = FitLengths(Model{}, off, 10.0 * kDeg, 0.1,
+                                           camera, false, joints, "i", "j");
     for (int i = 0; i < 3; ++i) {
       worst = std::max(worst, std::abs(fit.scale[i] - truth[i]) / truth[i]);
       worst_with_prior =
@@ -241,20 +252,66 @@ TEST(LimbLengths, UnfittableJointsAreRefused) {
   for (const JointPixel& j : joints) {
     if (j.joint == 0) shoulders.push_back(j);
   }
-  EXPECT_THROW(FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0, camera, false,
-                              shoulders, "i", "j"),
+  EXPECT_THROW(FitLengths(Model{}, ArmsPose(), 0.0, 0.0, camera, false,
+                          shoulders, "i", "j"),
                InputError);
   // Joints of a forearm twice as long as any model would allow.
   const auto long_arms =
       AllJoints(Scaled(1.0, 2.0, 1.0), ArmsPose(), camera, 0.0, nullptr);
   try {
-    FitLimbLengths(Model{}, ArmsPose(), 0.0, 0.0, camera, false, long_arms,
-                   "init.yaml", "joints_px");
+    FitLengths(Model{}, ArmsPose(), 0.0, 0.0, camera, false, long_arms,
+               "init.yaml", "joints_px");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("forearm"), std::string::npos)
         << e.what();
   }
+}
+
+// The camera's downward tilt and roll (camera_pose.h, LevelPrior), degrees.
+double TiltDeg(const Eigen::Isometry3d& camera_from_world) {
+  return std::asin(-camera_from_world.linear()(2, 1)) / kDeg;
+}
+
+TEST(CameraPose, ALevelPriorAndTheFittedPoseUndoAWrongPose) {
+  // The pose given 10 deg off on every DOF, the joints exact: the camera
+  // placed at that pose is turned to make up for it, and the tracker would
+  // start from a pose and camera that both are wrong. Fitting the pose with
+  // the camera, and the camera's known tilt, bring both back.
+  Pose off = ArmsPose();
+  for (int d = 0; d < kNumDofs; ++d) off[d] += (d % 2 ? -10 : 10) * kDeg;
+  double placed_off = 0.0, fit_off = 0.0;  // tilt errors, degrees
+  for (const Placement& at : kPlacements) {
+    const Camera truth = Camera::LookAt(640, 480, 525.0, at.eye, at.target,
+                                        Eigen::Vector3d::UnitY());
+    const double tilt = TiltDeg(truth.camera_from_world);
+    const auto joints =
+        Project(Model{}, ArmsPose(), truth, 0.0, nullptr, kJointsPerArm);
+    const CameraPoseFit placed =
+        FitCameraPose(Model{}, off, truth, joints, "i", "j");
+    const LevelPrior level{tilt * kDeg, 0.0, 3.0 * kDeg};
+    const CameraPoseFit placed_level =
+        FitCameraPose(Model{}, off, truth, joints, "i", "j", level);
+    Camera start = truth;
+    start.camera_from_world = placed_level.camera_from_world;
+    JointFitOptions options;
+    options.lengths = false;
+    options.pose_sd = 10.0 * kDeg;
+    options.refine_camera = true;
+    options.level = level;
+    const JointFit fit =
+        FitToJoints(Model{}, off, start, options, joints, "i", "j");
+    // Measured: the placed camera's tilt 1.2-14.9 deg off (30.5 in all),
+    // the fitted one's 0.1-1.5 (2.8), the pose 1.7-5.4 deg from the truth
+    // on average, 0.3 px RMS.
+    placed_off += std::abs(TiltDeg(placed.camera_from_world) - tilt);
+    fit_off += std::abs(TiltDeg(fit.camera_from_world) - tilt);
+    EXPECT_LT(std::abs(TiltDeg(fit.camera_from_world) - tilt), 2.5) << at.name;
+    EXPECT_LT((fit.pose - ArmsPose()).cwiseAbs().mean() / kDeg, 7.0) << at.name;
+    EXPECT_LT(fit.rms_px, 1.0) << at.name;
+    EXPECT_GT(placed.rms_px, 3.0) << at.name;
+  }
+  EXPECT_LT(fit_off, 0.25 * placed_off);
 }
 
 TEST(CameraPose, TooFewOrCollinearJointsAreRefused) {

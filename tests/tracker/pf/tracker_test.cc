@@ -455,7 +455,7 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
   std::ofstream(Dir() / "init_fit.yaml") << init << "fit_lengths: true\n";
   std::ofstream(Dir() / "init_fit_pose_kept.yaml")
       << init << "fit_lengths: true\npose_sd_deg: 0\n";
-  std::ofstream(Dir() / "init_no_fit.yaml") << init;
+  std::ofstream(Dir() / "init_no_fit.yaml") << init << "pose_sd_deg: 0\n";
   // A model with 20 % longer forearms than the person's.
   Model wrong;
   for (ArmDims& arm : wrong.arms) arm.forearm.length *= 1.2;
@@ -488,14 +488,14 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
   // Exact joints at the given pose: the pose, refined with the lengths,
   // stays.
   for (const auto& [dof, change] :
-       run["limb_lengths"]["pose_change_deg"].items()) {
+       run["initial_pose_fit"]["pose_change_deg"].items()) {
     EXPECT_LT(std::abs(change.get<double>()), 1e-4) << dof;
   }
   EXPECT_GT(run["limb_lengths"]["sd_1px"][1].get<double>(), 0.0);
 
   // With the pose kept as given, the track is the one with a model file of
-  // the fitted lengths, bit for bit; without fit_lengths the same joints
-  // only check the camera.
+  // the fitted lengths, bit for bit; without fit_lengths, and with the pose
+  // kept, the same joints only check the camera.
   const fs::path out_kept = Dir() / "out_fit_pose_kept";
   ASSERT_EQ(RunTrack(Seq().string() + " -o " + out_kept.string() + model +
                      " --init " + (Dir() / "init_fit_pose_kept.yaml").string() +
@@ -530,6 +530,7 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
             0);
   const auto no_fit = nlohmann::json::parse(ReadText(out_no_fit / "run.json"));
   EXPECT_FALSE(no_fit.contains("limb_lengths"));
+  EXPECT_FALSE(no_fit.contains("initial_pose_fit"));
   EXPECT_EQ(no_fit["model_source"], "--model");
   EXPECT_NE(ReadText(out_kept / "estimate.csv"),
             ReadText(out_no_fit / "estimate.csv"));
@@ -791,6 +792,13 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
   auto run = nlohmann::json::parse(ReadText(out / "run.json"));
   EXPECT_EQ(run["camera"]["pose_source"], "joints_px");
   EXPECT_LT(run["camera"]["joints_rms_px"].get<double>(), 1e-4);
+  // The pose was refined with the camera (pose_sd_deg defaults to 10), and
+  // exact joints leave it where it was.
+  EXPECT_TRUE(run["initial_pose_fit"]["camera_refined"].get<bool>());
+  for (const auto& [dof, change] :
+       run["initial_pose_fit"]["pose_change_deg"].items()) {
+    EXPECT_LT(std::abs(change.get<double>()), 1e-3) << dof;
+  }
   const auto t = run["camera"]["camera_from_world"]["translation"]
                      .get<std::vector<double>>();
   ASSERT_EQ(t.size(), 3u);
@@ -831,6 +839,7 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
   run = nlohmann::json::parse(ReadText(out_check / "run.json"));
   EXPECT_EQ(run["camera"]["pose_source"], "camera file");
   EXPECT_LT(run["camera"]["joints_rms_px"].get<double>(), 1e-6);
+  EXPECT_FALSE(run["initial_pose_fit"]["camera_refined"].get<bool>());
 
   // Refused, exit 2 and nothing written: no pose and no joints; joints that
   // no camera pose fits; an unknown joint; a joint outside the image; too
@@ -998,6 +1007,31 @@ TEST(Init, MissingAndNanFieldsAreNamed) {
       << "width: 160\nheight: 120\nfx: .nan\nfy: 1\ncx: 1\ncy: 1\n"
          "look_at: {eye: [0, 0, 2.4], target: [0, 0, 0]}\n";
   EXPECT_THROW(LoadCameraFileStrict((dir / "cam.yaml").string()), InputError);
+  // The tilt prior: read without a pose, refused with one or out of range,
+  // naming the key.
+  const std::string intrinsics =
+      "width: 160\nheight: 120\nK: [[131.2, 0, 79.5], [0, 131.2, 59.5], [0, "
+      "0, 1]]\n";
+  std::ofstream(dir / "tilt.yaml") << intrinsics << "tilt_deg: 20\n";
+  const CameraFile tilted = LoadCameraFileStrict((dir / "tilt.yaml").string());
+  ASSERT_TRUE(tilted.level.has_value());
+  EXPECT_NEAR(tilted.level->tilt, 20 * kDeg, 1e-12);
+  EXPECT_NEAR(tilted.level->sd, 3 * kDeg, 1e-12);
+  EXPECT_FALSE(tilted.has_pose);
+  const auto refused = [&](const std::string& text, const std::string& key) {
+    std::ofstream(dir / "tilt_bad.yaml") << intrinsics << text;
+    try {
+      LoadCameraFileStrict((dir / "tilt_bad.yaml").string());
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  refused("tilt_deg: 10\nlook_at: {eye: [0, 0, 2.4], target: [0, 0, 0]}\n",
+          "tilt_deg");
+  refused("tilt_deg: 95\n", "tilt_deg");
+  refused("roll_deg: .nan\n", "roll_deg");
+  refused("tilt_deg: 0\ntilt_sd_deg: 0\n", "tilt_sd_deg");
   fs::remove_all(dir);
 }
 
