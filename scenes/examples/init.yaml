@@ -13,7 +13,8 @@ pose_deg:
   l_shoulder_abd: 10.0
   l_shoulder_rot: 0.0
   l_elbow_flex: 15.0
-# [x, y, width, height] in pixels of the first frame; at least one hand. A hand
+# [x, y, width, height] in pixels of the first frame; at least one hand (or
+# none, with joints_px marking a wrist or hand tip). A hand
 # without a rectangle uses the other hand's histogram.
 hand_rect:
   right: [228, 380, 10, 10]

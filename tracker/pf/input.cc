@@ -248,10 +248,6 @@ InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
       init.hand_rect[static_cast<int>(s)] = inside;
     }
     rects.CheckNoUnknownKeys();
-    if (!init.hand_rect[0] && !init.hand_rect[1]) {
-      root.Fail("hand_rect",
-                "needs at least one of 'right' or 'left': [x, y, w, h]");
-    }
   }
   {
     YamlMap joints = root.Map("joints_px");
@@ -269,6 +265,17 @@ InitSpec LoadInitFile(const std::string& path, const Camera& camera) {
       }
     }
     joints.CheckNoUnknownKeys();
+  }
+  // Without rectangles the hands are found where the (fitted) pose projects
+  // them, which a marked wrist or hand tip pins down.
+  const bool hand_marked =
+      std::any_of(init.joints_px.begin(), init.joints_px.end(),
+                  [](const JointPixel& j) { return j.joint >= 2; });
+  if (!init.hand_rect[0] && !init.hand_rect[1] && !hand_marked) {
+    root.Fail("hand_rect",
+              "needs at least one of 'right' or 'left': [x, y, w, h] (or "
+              "joints_px with a wrist or hand tip, from which the hands are "
+              "found)");
   }
   init.fit_lengths = root.Bool("fit_lengths", false);
   if (init.fit_lengths && init.joints_px.empty()) {

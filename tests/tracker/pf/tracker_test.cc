@@ -994,6 +994,18 @@ TEST(Init, MissingAndNanFieldsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("hand_rect"), std::string::npos)
         << e.what();
   }
+  // Without rectangles a marked wrist or hand tip will do (the hands are
+  // then found where the fitted pose projects them); shoulders and elbows
+  // will not.
+  const std::string b_pose = ReadText(dir / "b.yaml");
+  std::ofstream(dir / "b_wrist.yaml")
+      << b_pose << "joints_px: {r_shoulder: [60, 50], r_wrist: [50, 90]}\n";
+  EXPECT_TRUE(LoadInitFile((dir / "b_wrist.yaml").string(), camera).hand_rect ==
+              (std::array<std::optional<cv::Rect>, 2>{}));
+  std::ofstream(dir / "b_elbow.yaml")
+      << b_pose << "joints_px: {r_shoulder: [60, 50], r_elbow: [55, 70]}\n";
+  EXPECT_THROW(LoadInitFile((dir / "b_elbow.yaml").string(), camera),
+               InputError);
   std::ofstream(dir / "c.yaml")
       << "pose_deg: {r_shoulder_flex: 0, r_shoulder_abd: 0, r_shoulder_rot: 0, "
          "r_elbow_flex: 90, l_shoulder_flex: 0, l_shoulder_abd: 0, "
