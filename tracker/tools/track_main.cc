@@ -138,7 +138,8 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
       sum2 += uv ? (*uv - j.px).squaredNorm() : 1e12;
     }
     setup->joints_rms_px = std::sqrt(sum2 / n);
-    if (!f.quiet) {
+    // A fit of the pose to the joints follows and says how well they fit.
+    if (!f.quiet && !FitsToJoints(init)) {
       std::fprintf(stderr,
                    "qmocap-track: note: the camera pose of %s puts the %d "
                    "joints of %s %.1f px (RMS) from where frame 0 has them\n",
@@ -234,13 +235,20 @@ void FitToJointsIfAsked(const InitSpec& init,
       moved = d;
     }
   }
+  char camera_note[96] = "";
+  if (options.refine_camera) {
+    const Eigen::Vector3d eye = setup->camera.CentreInWorld();
+    std::snprintf(camera_note, sizeof(camera_note),
+                  "; the camera's eye now at (%.2f, %.2f, %.2f) m", eye.x(),
+                  eye.y(), eye.z());
+  }
   std::fprintf(
       stderr,
       "qmocap-track: fitted the initial pose%s to the %zu joints: moved by up "
-      "to %.1f deg (%s), %.1f px RMS\n",
+      "to %.1f deg (%s), %.1f px RMS%s\n",
       options.refine_camera ? " and the camera" : "", init.joints_px.size(),
       std::abs(fit.pose[moved] - given[moved]) * 180.0 / std::numbers::pi,
-      std::string(kDofNames[moved]).c_str(), fit.rms_px);
+      std::string(kDofNames[moved]).c_str(), fit.rms_px, camera_note);
   if (!options.lengths) return;
   if (fit.shoulders_too_close) {
     std::fprintf(stderr,
