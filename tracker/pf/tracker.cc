@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <future>
@@ -172,10 +173,27 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     if (overlay) {
       frame.copyTo(canvas);
       DrawContours(likelihood.Project(filter.estimate()), &canvas, to_input);
-      // Frame 0 also shows where the hands' reference colours were taken.
+      // Frame 0 also shows where the hands' reference colours were taken
+      // and the marked joints (white crosses), each joined by a yellow line
+      // to the model's (a yellow circle).
       for (const cv::Rect& r : summary.reference_rect) {
         if (r.area() > 0)
           cv::rectangle(canvas, r, cv::Scalar(255, 255, 255), 1);
+      }
+      const Kinematics start = ForwardKinematics(model, filter.estimate());
+      for (const JointPixel& j : setup->marked_joints) {
+        const cv::Point marked(static_cast<int>(std::lround(j.px.x())),
+                               static_cast<int>(std::lround(j.px.y())));
+        const auto uv = input_camera.Project(
+            JointOf(start.arms[static_cast<int>(j.side)], j.joint));
+        if (uv) {
+          const cv::Point model_px(static_cast<int>(std::lround(uv->x())),
+                                   static_cast<int>(std::lround(uv->y())));
+          cv::line(canvas, marked, model_px, cv::Scalar(0, 255, 255), 1);
+          cv::circle(canvas, model_px, 3, cv::Scalar(0, 255, 255), 1);
+        }
+        cv::drawMarker(canvas, marked, cv::Scalar(255, 255, 255),
+                       cv::MARKER_CROSS, 9, 1);
       }
       overlay->Write(canvas);
     }

@@ -40,6 +40,9 @@ struct TrackSetup {
   // Reference rectangles of the hands in frame 0; when neither is given they
   // come from the projection of the initial pose (HandRectFromPose).
   std::array<std::optional<cv::Rect>, 2> hand_rect;
+  // The init file's joints of frame 0 (input pixels, undistorted), drawn on
+  // frame 0 of the overlay next to the model's.
+  std::vector<JointPixel> marked_joints;
   std::unique_ptr<FrameSource> frames;
   // The lens distortion removed from `frames` before they got here (lens.h;
   // empty: none), for run.json.

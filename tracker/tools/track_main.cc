@@ -313,6 +313,7 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
       PlaceOrCheckCamera(init, true, std::nullopt, f, &setup);
     }
     FitToJointsIfAsked(init, std::nullopt, f, &setup);
+    setup.marked_joints = init.joints_px;
   } else {
     // The manual initialisation of section V, taken from the ground truth:
     // frame 0 of groundtruth.csv and nothing else of it.
@@ -386,6 +387,7 @@ TrackSetup SetupFromVideo(const Flags& f) {
                        &setup);
   }
   FitToJointsIfAsked(init, camera_file.level, f, &setup);
+  setup.marked_joints = init.joints_px;
   std::error_code ec;
   if (fs::is_directory(f.input, ec)) {
     setup.frames =

@@ -841,6 +841,23 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
   EXPECT_LT(run["camera"]["joints_rms_px"].get<double>(), 1e-6);
   EXPECT_FALSE(run["initial_pose_fit"]["camera_refined"].get<bool>());
 
+  // Frame 0 of the overlay marks the joints with white crosses.
+  const fs::path out_marked = Dir() / "out_placed_marked";
+  ASSERT_EQ(
+      RunTrack((Seq() / "frames").string() + " -o " + out_marked.string() +
+               " --camera " + (Dir() / "cam2.yaml").string() + joints_init +
+               kFlags + " --overlay-frames --frames 1"),
+      0);
+  const cv::Mat first =
+      cv::imread((out_marked / "overlay" / "000000.png").string());
+  ASSERT_FALSE(first.empty());
+  const Eigen::Vector2d elbow = *placed.Project(JointOf(kin.arms[0], 1));
+  const cv::Point at(static_cast<int>(std::lround(elbow.x())),
+                     static_cast<int>(std::lround(elbow.y())));
+  EXPECT_EQ(first.at<cv::Vec3b>(at), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(first.at<cv::Vec3b>(at + cv::Point(3, 0)),
+            cv::Vec3b(255, 255, 255));
+
   // Refused, exit 2 and nothing written: no pose and no joints; joints that
   // no camera pose fits; an unknown joint; a joint outside the image; too
   // few joints.
