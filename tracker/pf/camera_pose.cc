@@ -431,6 +431,8 @@ JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
                          (options.lengths ? "limb lengths" : "pose") +
                          (refine_camera ? " and the camera" : ""));
   }
+  // Used while neither the lengths nor the pose is free.
+  p.world = JointPositions(model, pose, joints, Eigen::Vector4d::Ones());
   Params start;
   start.r = camera.camera_from_world.linear();
   start.t = camera.camera_from_world.translation();

@@ -245,6 +245,27 @@ TEST(LimbLengths, AWrongPoseIsRefinedWithTheLengths) {
   EXPECT_LT(worst_with_prior, worst);
 }
 
+TEST(LimbLengths, NothingToFitStillReportsTheJointsError) {
+  // Shoulders alone, the camera known: no DOF moves them, so the fit keeps
+  // the pose and reports how far the joints are from the model's.
+  const Camera camera = Camera::Default();
+  auto joints = Project(Model{}, ArmsPose(), camera, 0.0, nullptr);
+  std::vector<JointPixel> shoulders;
+  for (JointPixel j : joints) {
+    if (j.joint != 0) continue;
+    j.px += Eigen::Vector2d(3.0, -4.0);  // 5 px off
+    shoulders.push_back(j);
+  }
+  JointFitOptions options;
+  options.lengths = false;
+  options.pose_sd = 10.0 * kDeg;
+  const JointFit fit =
+      FitToJoints(Model{}, ArmsPose(), camera, options, shoulders, "i", "j");
+  EXPECT_EQ(fit.pose, ArmsPose());
+  EXPECT_NEAR(fit.rms_px, 5.0, 1e-9);
+  EXPECT_NEAR(fit.max_px, 5.0, 1e-9);
+}
+
 TEST(LimbLengths, UnfittableJointsAreRefused) {
   const Camera camera = Camera::Default();
   auto joints = AllJoints(Model{}, ArmsPose(), camera, 0.0, nullptr);
