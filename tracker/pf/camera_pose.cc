@@ -408,7 +408,9 @@ JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
       if (pose_sd > 0.0) {
         const int first = FirstDof(j.side);
         for (int d = first; d < first + kDofsPerArm; ++d) {
-          p.pose_free[d] = !model.fixed[d];
+          // A fixed DOF is held over the sequence at its initial value,
+          // which the joints show as well as any other.
+          p.pose_free[d] = true;
         }
       }
     }

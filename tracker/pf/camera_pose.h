@@ -91,8 +91,9 @@ struct JointFitOptions {
 // determine stays near the model's.
 //
 // The pose, held near `pose` by a Gaussian prior of deviation pose_sd: the
-// DOFs of an arm without a joint beyond its shoulder, and the model's fixed
-// DOFs, stay as in `pose`.
+// DOFs of an arm without a joint beyond its shoulder stay as in `pose`. The
+// model's fixed DOFs are fitted too (the tracker then holds them at the
+// fitted values).
 //
 // The camera: with refine_camera its pose is refined from
 // `camera.camera_from_world`, and the shoulder width stays as in the model

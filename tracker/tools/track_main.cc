@@ -297,6 +297,10 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
   if (!f.model.empty()) {
     setup.model.Check(f.model);
     setup.model_source = "--model";
+    // The DOFs the scene holds still stay fixed (one-arm scenes).
+    for (int d = 0; d < kNumDofs; ++d) {
+      setup.model.fixed[d] = setup.model.fixed[d] || info.model.fixed[d];
+    }
   }
   setup.camera = info.camera;
   setup.fps = info.fps;

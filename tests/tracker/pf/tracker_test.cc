@@ -545,6 +545,36 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
   EXPECT_FALSE(fs::exists(bad));
 }
 
+TEST_F(TrackCommand, ModelFileKeepsTheSequencesFixedDofs) {
+  // A one-arm sequence (the left arm held still) tracked with a model file
+  // that fixes nothing: the left arm stays at its initial pose.
+  Model one_arm;
+  for (int d = FirstDof(Side::kLeft); d < kNumDofs; ++d)
+    one_arm.fixed[d] = true;
+  const fs::path seq = Dir() / "seq_one_arm";
+  testing::WriteTestSequence(seq, one_arm, SmallCamera(), 4, true);
+  YAML::Emitter model_yaml;
+  EmitModel(Model{}, &model_yaml);
+  std::ofstream(Dir() / "model_free.yaml") << model_yaml.c_str() << "\n";
+  const fs::path out = Dir() / "out_one_arm_model";
+  ASSERT_EQ(RunTrack(seq.string() + " -o " + out.string() + " --model " +
+                     (Dir() / "model_free.yaml").string() + kFlags),
+            0);
+  const PoseTable est = ReadPoseCsv((out / "estimate.csv").string());
+  ASSERT_EQ(est.poses.size(), 4u);
+  bool right_moved = false;
+  for (std::size_t k = 1; k < est.poses.size(); ++k) {
+    for (int d = 0; d < kNumDofs; ++d) {
+      if (d >= FirstDof(Side::kLeft)) {
+        EXPECT_EQ(est.poses[k][d], est.poses[0][d]) << k << " " << d;
+      } else if (est.poses[k][d] != est.poses[0][d]) {
+        right_moved = true;
+      }
+    }
+  }
+  EXPECT_TRUE(right_moved);
+}
+
 TEST_F(TrackCommand, BadFlagsAndInputExitTwoWithoutOutput) {
   const fs::path out = Dir() / "out_bad";
   fs::remove_all(out);
