@@ -144,6 +144,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     }
     if (!rects[0] && !rects[1]) {
       for (Side s : kSides) {
+        if (!setup->hands_from_pose[static_cast<int>(s)]) continue;
         const cv::Rect r = HandRectFromPose(model, kin, camera, s);
         if (r.area() > 0) rects[static_cast<int>(s)] = r;
       }

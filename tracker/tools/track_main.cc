@@ -125,6 +125,16 @@ bool FitsToJoints(const InitSpec& init) {
   return !init.joints_px.empty() && (init.fit_lengths || init.pose_sd > 0.0);
 }
 
+// The hands with a marked wrist or hand tip, whose rectangles the fitted
+// pose can give.
+std::array<bool, 2> HandsMarked(const InitSpec& init) {
+  std::array<bool, 2> marked{};
+  for (const JointPixel& j : init.joints_px) {
+    if (j.joint >= 2) marked[static_cast<int>(j.side)] = true;
+  }
+  return marked;
+}
+
 void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
                         const std::optional<LevelPrior>& level, const Flags& f,
                         TrackSetup* setup) {
@@ -318,6 +328,7 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
     }
     FitToJointsIfAsked(init, std::nullopt, f, &setup);
     setup.marked_joints = init.joints_px;
+    setup.hands_from_pose = HandsMarked(init);
   } else {
     // The manual initialisation of section V, taken from the ground truth:
     // frame 0 of groundtruth.csv and nothing else of it.
@@ -392,6 +403,7 @@ TrackSetup SetupFromVideo(const Flags& f) {
   }
   FitToJointsIfAsked(init, camera_file.level, f, &setup);
   setup.marked_joints = init.joints_px;
+  setup.hands_from_pose = HandsMarked(init);
   std::error_code ec;
   if (fs::is_directory(f.input, ec)) {
     setup.frames =

@@ -575,6 +575,45 @@ TEST_F(TrackCommand, ModelFileKeepsTheSequencesFixedDofs) {
   EXPECT_TRUE(right_moved);
 }
 
+TEST_F(TrackCommand, HandRectanglesComeFromMarkedHands) {
+  // No hand_rect, the right arm's joints marked: the right hand's rectangle
+  // is where the fitted pose projects it, as on the sequence itself, and
+  // the left hand uses the right's histogram.
+  const fs::path ref = Dir() / "out_rects_ref";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + ref.string() + kFlags + " --force"),
+      0);
+  const auto ref_rect =
+      nlohmann::json::parse(ReadText(ref / "run.json"))["hand_rect"]["right"]
+          .get<std::vector<int>>();
+  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
+  const Kinematics kin = ForwardKinematics(Model{}, gt.poses[0]);
+  std::ostringstream init;
+  init.precision(17);
+  init << "pose:\n";
+  for (int d = 0; d < kNumDofs; ++d) {
+    init << "  " << kDofNames[d] << ": " << gt.poses[0][d] << "\n";
+  }
+  init << "joints_px:\n";
+  for (int j = 0; j < kJointsPerArm; ++j) {
+    const Eigen::Vector2d uv = *SmallCamera().Project(JointOf(kin.arms[0], j));
+    init << "  " << JointPixelName(Side::kRight, j) << ": [" << uv.x() << ", "
+         << uv.y() << "]\n";
+  }
+  std::ofstream(Dir() / "init_no_rects.yaml") << init.str();
+  const fs::path out = Dir() / "out_rects_from_joints";
+  ASSERT_EQ(
+      RunTrack(Seq().string() + " -o " + out.string() + " --init " +
+               (Dir() / "init_no_rects.yaml").string() + kFlags + " --force"),
+      0);
+  const auto run = nlohmann::json::parse(ReadText(out / "run.json"));
+  ASSERT_TRUE(run["hand_rect"].contains("right"));
+  EXPECT_FALSE(run["hand_rect"].contains("left"));
+  const auto rect = run["hand_rect"]["right"].get<std::vector<int>>();
+  ASSERT_EQ(rect.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(rect[i], ref_rect[i], 1) << i;
+}
+
 TEST_F(TrackCommand, BadFlagsAndInputExitTwoWithoutOutput) {
   const fs::path out = Dir() / "out_bad";
   fs::remove_all(out);
