@@ -25,3 +25,6 @@ look_at:
 # tilt_deg: 0       # downward tilt of the optical axis (0: level)
 # roll_deg: 0       # the image rows' angle from horizontal, + rising right
 # tilt_sd_deg: 3    # how sure, degrees
+# pan_deg: 0        # where it looks about the vertical: 0 when the person
+#                   # faces it, + when it stands to their left
+# pan_sd_deg: 5

@@ -48,7 +48,10 @@ struct Problem {
   // The camera's tilt and roll held near level's while it is free.
   std::optional<LevelPrior> level;
 
-  int NumLevelPriors() const { return camera_free && level ? 2 : 0; }
+  int NumLevelPriors() const {
+    if (!camera_free || !level) return 0;
+    return (level->sd > 0.0 ? 2 : 0) + (level->pan ? 1 : 0);
+  }
   // The joints' body-frame positions while the lengths and pose are fixed.
   std::vector<Eigen::Vector3d> world;
 
@@ -124,8 +127,17 @@ bool Residuals(const Problem& p, const Params& x, Eigen::VectorXd* res) {
     // world; world up is +y.
     const double tilt = std::asin(std::clamp(-x.r(2, 1), -1.0, 1.0));
     const double roll = std::asin(std::clamp(x.r(0, 1), -1.0, 1.0));
-    (*res)[k++] = (tilt - p.level->tilt) / p.level->sd;
-    (*res)[k++] = (roll - p.level->roll) / p.level->sd;
+    if (p.level->sd > 0.0) {
+      (*res)[k++] = (tilt - p.level->tilt) / p.level->sd;
+      (*res)[k++] = (roll - p.level->roll) / p.level->sd;
+    }
+    if (p.level->pan) {
+      const double pan = std::atan2(-x.r(2, 0), -x.r(2, 2));
+      // The difference wrapped into (-pi, pi].
+      const double d =
+          std::remainder(pan - *p.level->pan, 2.0 * std::numbers::pi);
+      (*res)[k++] = d / p.level->pan_sd;
+    }
   }
   return true;
 }
@@ -277,7 +289,7 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   p.pose = pose;
   p.joints.assign(joints.begin(), joints.end());
   p.K = intrinsics.K;
-  if (level && level->sd > 0.0) p.level = level;
+  if (level && (level->sd > 0.0 || level->pan)) p.level = level;
   p.world = JointPositions(model, pose, joints, Eigen::Vector4d::Ones());
   const int n = static_cast<int>(p.world.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -391,7 +403,8 @@ JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
   const bool refine_camera = options.refine_camera;
   Problem p;
   p.length_sd = options.lengths ? options.length_sd : 0.0;
-  if (refine_camera && options.level && options.level->sd > 0.0) {
+  if (refine_camera && options.level &&
+      (options.level->sd > 0.0 || options.level->pan)) {
     p.level = options.level;
   }
   p.model = &model;

@@ -46,14 +46,19 @@ struct CameraPoseFit {
   double runner_up_rms_px = 0.0;
 };
 
-// What is known of how the camera is turned about the horizontal, for
-// placing it from joints: the downward tilt of its optical axis and the
-// roll of its image rows (positive when a row rises to the right), radians,
-// each within about `sd`. World up is +y of the body frame.
+// What is known of how the camera is turned, for placing it from joints:
+// the downward tilt of its optical axis and the roll of its image rows
+// (positive when a row rises to the right), radians, each within about
+// `sd` (0: not known); and optionally its pan, the optical axis's direction
+// about the vertical (0 when it looks along -z, at a person who faces it;
+// positive when it looks towards the person's right, from their left), within
+// about `pan_sd`. World up is +y of the body frame.
 struct LevelPrior {
   double tilt = 0.0;
   double roll = 0.0;
   double sd = 0.0;
+  std::optional<double> pan;
+  double pan_sd = 0.0;
 };
 
 // At least 4 joints, not all on one line in space. Throws InputError naming

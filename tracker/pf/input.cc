@@ -307,12 +307,14 @@ CameraFile LoadCameraFileStrict(const std::string& path) {
              "k6 [s1 s2 s3 s4]]], OpenCV's order), got " +
                  std::to_string(n));
   }
-  if (map.Has("tilt_deg") || map.Has("roll_deg") || map.Has("tilt_sd_deg")) {
+  if (map.Has("tilt_deg") || map.Has("roll_deg") || map.Has("tilt_sd_deg") ||
+      map.Has("pan_deg") || map.Has("pan_sd_deg")) {
     constexpr double kRad = std::numbers::pi / 180.0;
     LevelPrior level;
     level.tilt = map.Double("tilt_deg", 0.0) * kRad;
     level.roll = map.Double("roll_deg", 0.0) * kRad;
     level.sd = map.Double("tilt_sd_deg", 3.0) * kRad;
+    const bool tilt_given = map.Has("tilt_deg") || map.Has("roll_deg");
     if (!(std::abs(level.tilt) <= 89.0 * kRad)) {
       map.Fail("tilt_deg", "must be within [-89, 89] degrees");
     }
@@ -322,6 +324,17 @@ CameraFile LoadCameraFileStrict(const std::string& path) {
     if (!(level.sd > 0.0 && level.sd <= 45.0 * kRad)) {
       map.Fail("tilt_sd_deg", "must be in (0, 45] degrees");
     }
+    if (map.Has("pan_deg")) {
+      level.pan = map.Double("pan_deg", 0.0) * kRad;
+      if (!(std::abs(*level.pan) <= 180.0 * kRad)) {
+        map.Fail("pan_deg", "must be within [-180, 180] degrees");
+      }
+    }
+    level.pan_sd = map.Double("pan_sd_deg", 5.0) * kRad;
+    if (!(level.pan_sd > 0.0 && level.pan_sd <= 90.0 * kRad)) {
+      map.Fail("pan_sd_deg", "must be in (0, 90] degrees");
+    }
+    if (!tilt_given) level.sd = 0.0;  // the pan alone
     file.level = level;
   }
   for (const char* key : {"width", "height"}) {
@@ -334,9 +347,11 @@ CameraFile LoadCameraFileStrict(const std::string& path) {
   }
   file.has_pose = map.Has("camera_from_world") || map.Has("look_at");
   if (file.has_pose && file.level) {
-    map.Fail(map.Has("tilt_deg")   ? "tilt_deg"
-             : map.Has("roll_deg") ? "roll_deg"
-                                   : "tilt_sd_deg",
+    map.Fail(map.Has("tilt_deg")      ? "tilt_deg"
+             : map.Has("roll_deg")    ? "roll_deg"
+             : map.Has("pan_deg")     ? "pan_deg"
+             : map.Has("tilt_sd_deg") ? "tilt_sd_deg"
+                                      : "pan_sd_deg",
              "is for a camera placed from the init file's joints_px; this "
              "file gives the camera's pose");
   }

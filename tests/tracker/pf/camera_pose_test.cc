@@ -24,6 +24,13 @@ Pose ArmsPose() {
   return x;
 }
 
+// Every DOF of ArmsPose() 10 deg off, alternating signs.
+Pose OffPose() {
+  Pose off = ArmsPose();
+  for (int d = 0; d < kNumDofs; ++d) off[d] += (d % 2 ? -10 : 10) * kDeg;
+  return off;
+}
+
 // Shoulders, elbows and wrists (and with `per_arm` 4 hand tips) of both
 // arms as `camera` sees them.
 std::vector<JointPixel> Project(const Model& model, const Pose& pose,
@@ -199,8 +206,7 @@ TEST(LimbLengths, AWrongPoseIsRefinedWithTheLengths) {
   // marked within 1 px.
   const std::array<double, 4> truth = {1.1, 0.92, 1.05, 1.08};
   const Model person = Scaled(truth[0], truth[1], truth[2], truth[3]);
-  Pose off = ArmsPose();
-  for (int d = 0; d < kNumDofs; ++d) off[d] += (d % 2 ? -10 : 10) * kDeg;
+  const Pose off = OffPose();
   const double off_deg = (off - ArmsPose()).cwiseAbs().mean() / kDeg;
   std::mt19937 rng(5);
   double worst = 0.0, worst_with_prior = 0.0;  // relative error of a length
@@ -294,34 +300,46 @@ double TiltDeg(const Eigen::Isometry3d& camera_from_world) {
   return std::asin(-camera_from_world.linear()(2, 1)) / kDeg;
 }
 
+// The 640x480 camera of a placement.
+Camera CameraAt(const Placement& at) {
+  return Camera::LookAt(640, 480, 525.0, at.eye, at.target,
+                        Eigen::Vector3d::UnitY());
+}
+
+// What qmocap-track does with a camera file without a pose: the camera
+// placed from `joints` at `pose` (with `level`), then refined with the pose
+// under a 10 deg prior.
+JointFit PlaceAndFit(const Camera& intrinsics, const Pose& pose,
+                     const LevelPrior& level,
+                     std::span<const JointPixel> joints) {
+  Camera start = intrinsics;
+  start.camera_from_world =
+      FitCameraPose(Model{}, pose, intrinsics, joints, "i", "j", level)
+          .camera_from_world;
+  JointFitOptions options;
+  options.lengths = false;
+  options.pose_sd = 10.0 * kDeg;
+  options.refine_camera = true;
+  options.level = level;
+  return FitToJoints(Model{}, pose, start, options, joints, "i", "j");
+}
+
 TEST(CameraPose, ALevelPriorAndTheFittedPoseUndoAWrongPose) {
   // The pose given 10 deg off on every DOF, the joints exact: the camera
   // placed at that pose is turned to make up for it, and the tracker would
   // start from a pose and camera that both are wrong. Fitting the pose with
   // the camera, and the camera's known tilt, bring both back.
-  Pose off = ArmsPose();
-  for (int d = 0; d < kNumDofs; ++d) off[d] += (d % 2 ? -10 : 10) * kDeg;
+  const Pose off = OffPose();
   double placed_off = 0.0, fit_off = 0.0;  // tilt errors, degrees
   for (const Placement& at : kPlacements) {
-    const Camera truth = Camera::LookAt(640, 480, 525.0, at.eye, at.target,
-                                        Eigen::Vector3d::UnitY());
+    const Camera truth = CameraAt(at);
     const double tilt = TiltDeg(truth.camera_from_world);
     const auto joints =
         Project(Model{}, ArmsPose(), truth, 0.0, nullptr, kJointsPerArm);
     const CameraPoseFit placed =
         FitCameraPose(Model{}, off, truth, joints, "i", "j");
-    const LevelPrior level{tilt * kDeg, 0.0, 3.0 * kDeg};
-    const CameraPoseFit placed_level =
-        FitCameraPose(Model{}, off, truth, joints, "i", "j", level);
-    Camera start = truth;
-    start.camera_from_world = placed_level.camera_from_world;
-    JointFitOptions options;
-    options.lengths = false;
-    options.pose_sd = 10.0 * kDeg;
-    options.refine_camera = true;
-    options.level = level;
-    const JointFit fit =
-        FitToJoints(Model{}, off, start, options, joints, "i", "j");
+    const JointFit fit = PlaceAndFit(
+        truth, off, LevelPrior{tilt * kDeg, 0.0, 3.0 * kDeg}, joints);
     // Measured: the placed camera's tilt 1.2-14.9 deg off (30.5 in all),
     // the fitted one's 0.1-1.5 (2.8), the pose 1.7-5.4 deg from the truth
     // on average, 0.3 px RMS.
@@ -333,6 +351,35 @@ TEST(CameraPose, ALevelPriorAndTheFittedPoseUndoAWrongPose) {
     EXPECT_GT(placed.rms_px, 3.0) << at.name;
   }
   EXPECT_LT(fit_off, 0.25 * placed_off);
+}
+
+double PanDeg(const Eigen::Isometry3d& camera_from_world) {
+  const Eigen::Matrix3d& r = camera_from_world.linear();
+  return std::atan2(-r(2, 0), -r(2, 2)) / kDeg;
+}
+
+TEST(CameraPose, APanPriorHoldsTheCameraRoundThePerson) {
+  // As above, with the pan known as well: the camera's direction about the
+  // vertical comes back to within a degree or two of the truth.
+  const Pose off = OffPose();
+  double with_pan = 0.0, without = 0.0;  // pan errors, degrees
+  for (const Placement& at : kPlacements) {
+    const Camera truth = CameraAt(at);
+    const double pan = PanDeg(truth.camera_from_world);
+    const auto joints =
+        Project(Model{}, ArmsPose(), truth, 0.0, nullptr, kJointsPerArm);
+    LevelPrior level{TiltDeg(truth.camera_from_world) * kDeg, 0.0, 3.0 * kDeg};
+    const JointFit no_pan = PlaceAndFit(truth, off, level, joints);
+    level.pan = pan * kDeg;
+    level.pan_sd = 5.0 * kDeg;
+    const JointFit fit = PlaceAndFit(truth, off, level, joints);
+    // Measured: 0.15-1.5 deg off with the pan prior (2.3 in all), 0.15-2.7
+    // without (4.4).
+    with_pan += std::abs(PanDeg(fit.camera_from_world) - pan);
+    without += std::abs(PanDeg(no_pan.camera_from_world) - pan);
+    EXPECT_LT(std::abs(PanDeg(fit.camera_from_world) - pan), 2.0) << at.name;
+  }
+  EXPECT_LT(with_pan, without);
 }
 
 TEST(CameraPose, TooFewOrCollinearJointsAreRefused) {

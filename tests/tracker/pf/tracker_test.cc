@@ -1130,6 +1130,17 @@ TEST(Init, MissingAndNanFieldsAreNamed) {
   refused("tilt_deg: 95\n", "tilt_deg");
   refused("roll_deg: .nan\n", "roll_deg");
   refused("tilt_deg: 0\ntilt_sd_deg: 0\n", "tilt_sd_deg");
+  refused("pan_deg: 200\n", "pan_deg");
+  refused("pan_deg: 0\npan_sd_deg: -1\n", "pan_sd_deg");
+  // The pan alone: no tilt prior.
+  std::ofstream(dir / "pan.yaml") << intrinsics << "pan_deg: -30\n";
+  const CameraFile panned = LoadCameraFileStrict((dir / "pan.yaml").string());
+  ASSERT_TRUE(panned.level.has_value());
+  ASSERT_TRUE(panned.level->pan.has_value());
+  EXPECT_NEAR(*panned.level->pan, -30 * kDeg, 1e-12);
+  EXPECT_NEAR(panned.level->pan_sd, 5 * kDeg, 1e-12);
+  EXPECT_EQ(panned.level->sd, 0.0);
+  EXPECT_FALSE(tilted.level->pan.has_value());
   fs::remove_all(dir);
 }
 
