@@ -45,7 +45,8 @@ struct Problem {
   double pose_sd = 1.0;
   // With length_sd > 0 the free scales are held near 1 the same way.
   double length_sd = 0.0;
-  // The camera's tilt and roll held near level's while it is free.
+  // The camera's tilt and roll (with sd > 0) and pan (where given) held near
+  // level's while the camera is free.
   std::optional<LevelPrior> level;
 
   int NumLevelPriors() const {
@@ -55,35 +56,28 @@ struct Problem {
   // The joints' body-frame positions while the lengths and pose are fixed.
   std::vector<Eigen::Vector3d> world;
 
-  bool ShapeFree() const {
-    return std::any_of(scale_free.begin(), scale_free.end(),
-                       [](bool f) { return f; }) ||
-           NumPoseFree() > 0;
-  }
+  bool ShapeFree() const { return NumScaleFree() + NumPoseFree() > 0; }
   int NumPoseFree() const {
     return static_cast<int>(
         std::count(pose_free.begin(), pose_free.end(), true));
   }
-  int NumScalePriors() const {
-    if (!(length_sd > 0.0)) return 0;
-    return static_cast<int>(
-        std::count(scale_free.begin(), scale_free.end(), true));
-  }
+  int NumScalePriors() const { return length_sd > 0.0 ? NumScaleFree() : 0; }
   int NumResiduals() const {
     return 2 * static_cast<int>(joints.size()) + NumPoseFree() +
            NumScalePriors() + NumLevelPriors();
   }
+  int NumScaleFree() const {
+    return static_cast<int>(
+        std::count(scale_free.begin(), scale_free.end(), true));
+  }
   int NumFree() const {
-    int n = camera_free ? 6 : 0;
-    for (bool f : scale_free) n += f ? 1 : 0;
-    return n + NumPoseFree();
+    return (camera_free ? 6 : 0) + NumScaleFree() + NumPoseFree();
   }
 };
 
-std::vector<Eigen::Vector3d> JointPositions(const Model& model,
-                                            const Pose& pose,
-                                            std::span<const JointPixel> joints,
-                                            const Eigen::Vector4d& scale) {
+// `model` with its upper arm, forearm and hand lengths and shoulder width
+// multiplied by `scale`.
+Model Scaled(const Model& model, const Eigen::Vector4d& scale) {
   Model scaled = model;
   scaled.shoulder_half_width *= scale[3];
   for (ArmDims& arm : scaled.arms) {
@@ -91,7 +85,14 @@ std::vector<Eigen::Vector3d> JointPositions(const Model& model,
     arm.forearm.length *= scale[1];
     arm.hand.length *= scale[2];
   }
-  const Kinematics kin = ForwardKinematics(scaled, pose);
+  return scaled;
+}
+
+std::vector<Eigen::Vector3d> JointPositions(const Model& model,
+                                            const Pose& pose,
+                                            std::span<const JointPixel> joints,
+                                            const Eigen::Vector4d& scale) {
+  const Kinematics kin = ForwardKinematics(Scaled(model, scale), pose);
   std::vector<Eigen::Vector3d> out;
   for (const JointPixel& j : joints) {
     out.push_back(JointOf(kin.arms[static_cast<int>(j.side)], j.joint));
@@ -99,8 +100,8 @@ std::vector<Eigen::Vector3d> JointPositions(const Model& model,
   return out;
 }
 
-// Residuals (2 per joint, pixels, then the pose prior's); false when a
-// joint is not in front of the camera.
+// Residuals (2 per joint, pixels, then those of the pose's, the lengths' and
+// the camera's priors); false when a joint is not in front of the camera.
 bool Residuals(const Problem& p, const Params& x, Eigen::VectorXd* res) {
   const std::vector<Eigen::Vector3d> world =
       p.ShapeFree() ? JointPositions(*p.model, x.pose, p.joints, x.scale)
@@ -149,7 +150,8 @@ Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
 }
 
 // `x` moved by `d` over the free parameters: the rotation as a left
-// increment exp(w) r, then t, then the free scales in order.
+// increment exp(w) r, then t, then the free scales and the free DOFs in
+// order.
 Params Step(const Problem& p, const Params& x, const Eigen::VectorXd& d) {
   Params y = x;
   int k = 0;
@@ -187,10 +189,9 @@ bool Jacobian(const Problem& p, const Params& x, Eigen::MatrixXd* jac) {
 }
 
 // The standard deviation of each free scale when every joint coordinate has
-// an error of 1 px (sd 1, independent) and the pose its prior's deviation,
-// from the Gauss-Newton covariance
-// (J^T J)^-1 at the fit; NaN for a scale that is not free, infinity when the
-// joints do not determine it.
+// an error of 1 px (sd 1, independent) and the priors their deviations, from
+// the Gauss-Newton covariance (J^T J)^-1 at the fit; NaN for a scale that is
+// not free, infinity when the joints do not determine it.
 std::array<double, 4> ScaleSd(const Problem& p, const Params& x) {
   std::array<double, 4> sd;
   sd.fill(std::numeric_limits<double>::quiet_NaN());
@@ -248,6 +249,14 @@ double Refine(const Problem& p, Params* x) {
   return cost;
 }
 
+// The joints' RMS error in pixels, without the priors' residuals.
+double PixelRms(const Problem& p, const Params& x) {
+  Eigen::VectorXd res;
+  Residuals(p, x, &res);
+  const int n = static_cast<int>(p.joints.size());
+  return std::sqrt(res.head(2 * n).squaredNorm() / n);
+}
+
 // The largest residual and its joint.
 void Worst(const Problem& p, const Params& x, double* max_px, int* worst) {
   Eigen::VectorXd res;
@@ -289,7 +298,7 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   p.pose = pose;
   p.joints.assign(joints.begin(), joints.end());
   p.K = intrinsics.K;
-  if (level && (level->sd > 0.0 || level->pan)) p.level = level;
+  p.level = level;
   p.world = JointPositions(model, pose, joints, Eigen::Vector4d::Ones());
   const int n = static_cast<int>(p.world.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -371,14 +380,11 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
   CameraPoseFit out;
   out.camera_from_world.linear() = fits[0].r;
   out.camera_from_world.translation() = fits[0].t;
-  // The joints' part of a fit's cost, without the level prior's.
   const auto rms_px = [&](const Fit& fit) {
     Params x;
     x.r = fit.r;
     x.t = fit.t;
-    Eigen::VectorXd res;
-    Residuals(p, x, &res);
-    return std::sqrt(res.head(2 * n).squaredNorm() / n);
+    return PixelRms(p, x);
   };
   out.rms_px = rms_px(fits[0]);
   out.runner_up_rms_px = kInf;
@@ -403,10 +409,7 @@ JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
   const bool refine_camera = options.refine_camera;
   Problem p;
   p.length_sd = options.lengths ? options.length_sd : 0.0;
-  if (refine_camera && options.level &&
-      (options.level->sd > 0.0 || options.level->pan)) {
-    p.level = options.level;
-  }
+  p.level = options.level;
   p.model = &model;
   p.pose = pose;
   p.joints.assign(joints.begin(), joints.end());
@@ -468,10 +471,7 @@ JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
     Refine(p, &x);
     sd = ScaleSd(p, x);
   }
-  constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm", "hand",
-                                                 "shoulder width"};
   JointFit out;
-  out.model = model;
   out.shoulders_too_close = shoulders_too_close;
   for (int i = 0; i < 4; ++i) {
     out.scale[i] = x.scale[i];
@@ -479,28 +479,20 @@ JointFit FitToJoints(const Model& model, const Pose& pose, const Camera& camera,
     out.sd_1px[i] = p.scale_free[i] ? sd[i] : 0.0;
     if (!(x.scale[i] >= 0.6 && x.scale[i] <= 1.6)) {
       throw InputError(source, field,
-                       std::string("the joints ask for a ") + kLimbs[i] + " " +
-                           std::to_string(x.scale[i]) +
+                       std::string("the joints ask for a ") + kLengthNames[i] +
+                           " " + std::to_string(x.scale[i]) +
                            " times the model's; check the joints, the pose "
                            "and the model");
     }
   }
-  for (ArmDims& arm : out.model.arms) {
-    arm.upper_arm.length *= x.scale[0];
-    arm.forearm.length *= x.scale[1];
-    arm.hand.length *= x.scale[2];
-  }
-  out.model.shoulder_half_width *= x.scale[3];
+  out.model = Scaled(model, x.scale);
   out.camera_from_world.linear() = x.r;
   out.camera_from_world.translation() = x.t;
   out.given_pose = pose;
   out.pose = model.Clamp(x.pose);
   out.pose_fitted = p.pose_free;
   out.camera_refined = refine_camera;
-  Eigen::VectorXd res;
-  Residuals(p, x, &res);
-  const int n = static_cast<int>(joints.size());
-  out.rms_px = std::sqrt(res.head(2 * n).squaredNorm() / n);
+  out.rms_px = PixelRms(p, x);
   Worst(p, x, &out.max_px, &out.worst);
   return out;
 }

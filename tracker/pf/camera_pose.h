@@ -70,6 +70,10 @@ CameraPoseFit FitCameraPose(const Model& model, const Pose& pose,
                             const std::string& source, const std::string& field,
                             const std::optional<LevelPrior>& level = {});
 
+// The lengths of JointFit::scale, in its order.
+inline constexpr std::array<const char*, 4> kLengthNames = {
+    "upper arm", "forearm", "hand", "shoulder width"};
+
 // How FitToJoints fits.
 struct JointFitOptions {
   bool lengths = true;  // fit the limb lengths (see below)

@@ -143,8 +143,17 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       }
     }
     if (!rects[0] && !rects[1]) {
+      // Both hands on a sequence; with an init file's joints, the hands
+      // they pin down.
+      std::array<bool, 2> from_pose = {true, true};
+      if (!setup->marked_joints.empty()) {
+        from_pose = {false, false};
+        for (const JointPixel& j : setup->marked_joints) {
+          if (j.joint >= 2) from_pose[static_cast<int>(j.side)] = true;
+        }
+      }
       for (Side s : kSides) {
-        if (!setup->hands_from_pose[static_cast<int>(s)]) continue;
+        if (!from_pose[static_cast<int>(s)]) continue;
         const cv::Rect r = HandRectFromPose(model, kin, camera, s);
         if (r.area() > 0) rects[static_cast<int>(s)] = r;
       }

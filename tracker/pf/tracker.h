@@ -40,12 +40,10 @@ struct TrackSetup {
   // Reference rectangles of the hands in frame 0; when neither is given they
   // come from the projection of the initial pose (HandRectFromPose).
   std::array<std::optional<cv::Rect>, 2> hand_rect;
-  // Without rectangles, the hands whose rectangle is taken from that
-  // projection (the others use the other hand's histogram): both on a
-  // sequence, those with a marked wrist or hand tip with an init file.
-  std::array<bool, 2> hands_from_pose = {true, true};
   // The init file's joints of frame 0 (input pixels, undistorted), drawn on
-  // frame 0 of the overlay next to the model's.
+  // frame 0 of the overlay next to the model's. With joints and no
+  // rectangles, only hands with a marked wrist or hand tip take theirs from
+  // the projection (the other uses their histogram).
   std::vector<JointPixel> marked_joints;
   std::unique_ptr<FrameSource> frames;
   // The lens distortion removed from `frames` before they got here (lens.h;

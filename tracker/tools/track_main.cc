@@ -113,11 +113,26 @@ nlohmann::json CameraJson(const Camera& c, const std::string& pose_source) {
           {"pose_source", pose_source}};
 }
 
-// With the init file's joints of frame 0: places the camera from them when
-// the camera file gives no pose, otherwise says how well its pose fits them.
 // The largest RMS error of joints that a fit may leave (pixels).
 double JointsLimitPx(const Camera& camera) {
   return std::max(10.0, 0.03 * std::hypot(camera.width, camera.height));
+}
+
+// Refuses joints that the best fit of `what` leaves `rms_px` from the model's
+// when that exceeds JointsLimitPx.
+void CheckJointsFit(const InitSpec& init, const Flags& f, const Camera& camera,
+                    const char* what, double rms_px, int worst, double max_px) {
+  const double limit = JointsLimitPx(camera);
+  if (!(rms_px > limit)) return;
+  const JointPixel& j = init.joints_px[worst];
+  char msg[320];
+  std::snprintf(msg, sizeof(msg),
+                "do not fit the model: the best %s leaves %.1f px RMS (%s "
+                "%.1f px off; at most %.0f px accepted); check the joints, "
+                "the pose and --model",
+                what, rms_px, JointPixelName(j.side, j.joint).c_str(), max_px,
+                limit);
+  throw InputError(f.init, "joints_px", msg);
 }
 
 // Whether the init file asks for the model to be fitted to its joints.
@@ -125,16 +140,8 @@ bool FitsToJoints(const InitSpec& init) {
   return !init.joints_px.empty() && (init.fit_lengths || init.pose_sd > 0.0);
 }
 
-// The hands with a marked wrist or hand tip, whose rectangles the fitted
-// pose can give.
-std::array<bool, 2> HandsMarked(const InitSpec& init) {
-  std::array<bool, 2> marked{};
-  for (const JointPixel& j : init.joints_px) {
-    if (j.joint >= 2) marked[static_cast<int>(j.side)] = true;
-  }
-  return marked;
-}
-
+// With the init file's joints of frame 0: places the camera from them when
+// the camera file gives no pose, otherwise says how well its pose fits them.
 void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
                         const std::optional<LevelPrior>& level, const Flags& f,
                         TrackSetup* setup) {
@@ -162,19 +169,12 @@ void PlaceOrCheckCamera(const InitSpec& init, bool camera_has_pose,
   const CameraPoseFit fit =
       FitCameraPose(setup->model, setup->initial, setup->camera, init.joints_px,
                     f.init, "joints_px", level);
-  const JointPixel& worst = init.joints_px[fit.worst];
-  const double limit = JointsLimitPx(setup->camera);
   // With the pose fitted next, its fit is what must meet the limit.
-  if (fit.rms_px > limit && !FitsToJoints(init)) {
-    char msg[320];
-    std::snprintf(msg, sizeof(msg),
-                  "do not fit the model at the init pose: the best camera "
-                  "pose leaves %.1f px RMS (%s %.1f px off; at most %.0f px "
-                  "accepted); check the joints, the pose and --model",
-                  fit.rms_px, JointPixelName(worst.side, worst.joint).c_str(),
-                  fit.max_px, limit);
-    throw InputError(f.init, "joints_px", msg);
+  if (!FitsToJoints(init)) {
+    CheckJointsFit(init, f, setup->camera, "camera pose at the init pose",
+                   fit.rms_px, fit.worst, fit.max_px);
   }
+  const JointPixel& worst = init.joints_px[fit.worst];
   setup->camera.camera_from_world = fit.camera_from_world;
   setup->camera_pose_source = "joints_px";
   setup->joints_rms_px = fit.rms_px;
@@ -213,19 +213,9 @@ void FitToJointsIfAsked(const InitSpec& init,
   const JointFit fit =
       FitToJoints(setup->model, setup->initial, setup->camera, options,
                   init.joints_px, f.init, "joints_px");
-  const double limit = JointsLimitPx(setup->camera);
-  if (fit.rms_px > limit) {
-    const JointPixel& worst = init.joints_px[fit.worst];
-    char msg[320];
-    std::snprintf(msg, sizeof(msg),
-                  "do not fit the model: the best pose%s leaves %.1f px RMS "
-                  "(%s %.1f px off; at most %.0f px accepted); check the "
-                  "joints, the pose and --model",
-                  options.refine_camera ? " and camera" : "", fit.rms_px,
-                  JointPixelName(worst.side, worst.joint).c_str(), fit.max_px,
-                  limit);
-    throw InputError(f.init, "joints_px", msg);
-  }
+  CheckJointsFit(init, f, setup->camera,
+                 options.refine_camera ? "pose and camera" : "pose", fit.rms_px,
+                 fit.worst, fit.max_px);
   if (options.lengths) {
     setup->model = fit.model;
     setup->model_source += " (limb lengths fitted)";
@@ -266,8 +256,6 @@ void FitToJointsIfAsked(const InitSpec& init,
                  "the shoulders are too close together in the image to fit "
                  "it (1 px on them would move it by more than 2 %%)\n");
   }
-  constexpr std::array<const char*, 4> kLimbs = {"upper arm", "forearm", "hand",
-                                                 "shoulder width"};
   for (int i = 0; i < 4; ++i) {
     if (fit.fitted[i] && fit.sd_1px[i] > 0.05) {
       std::fprintf(stderr,
@@ -275,7 +263,7 @@ void FitToJointsIfAsked(const InitSpec& init,
                    "%s at this pose (1 px on them moves it by %.0f %%): the "
                    "limb points out of the image plane; measure it or mark "
                    "a frame where it lies across the image\n",
-                   kLimbs[i], 100.0 * fit.sd_1px[i]);
+                   kLengthNames[i], 100.0 * fit.sd_1px[i]);
     }
   }
   const ArmDims& arm = fit.model.arms[0];
@@ -328,7 +316,6 @@ TrackSetup SetupFromSequence(const fs::path& dir, const Flags& f) {
     }
     FitToJointsIfAsked(init, std::nullopt, f, &setup);
     setup.marked_joints = init.joints_px;
-    setup.hands_from_pose = HandsMarked(init);
   } else {
     // The manual initialisation of section V, taken from the ground truth:
     // frame 0 of groundtruth.csv and nothing else of it.
@@ -403,7 +390,6 @@ TrackSetup SetupFromVideo(const Flags& f) {
   }
   FitToJointsIfAsked(init, camera_file.level, f, &setup);
   setup.marked_joints = init.joints_px;
-  setup.hands_from_pose = HandsMarked(init);
   std::error_code ec;
   if (fs::is_directory(f.input, ec)) {
     setup.frames =

@@ -291,9 +291,9 @@ class TrackCommand : public ::testing::Test {
     return " --camera " + (Dir() / "cam2.yaml").string() + " --init " +
            (Dir() / "init2.yaml").string();
   }
-  // An init file with frame 0 of the sequence's ground truth and the hand
-  // rectangles of `run` (the run.json of a track of the sequence).
-  static std::string GroundTruthInit(const nlohmann::json& run) {
+  // The `pose:` block of an init file: frame 0 of the sequence's ground
+  // truth.
+  static std::string GroundTruthPose() {
     const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
     std::ostringstream init;
     init.precision(17);
@@ -301,7 +301,31 @@ class TrackCommand : public ::testing::Test {
     for (int d = 0; d < kNumDofs; ++d) {
       init << "  " << kDofNames[d] << ": " << gt.poses[0][d] << "\n";
     }
-    init << "hand_rect:\n";
+    return init.str();
+  }
+  // The `joints_px:` block: where the sequence's camera sees every joint of
+  // `sides` (hand tips included) at that pose.
+  static std::string GroundTruthJoints(std::initializer_list<Side> sides) {
+    const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
+    const Kinematics kin = ForwardKinematics(Model{}, gt.poses[0]);
+    std::ostringstream joints;
+    joints.precision(17);
+    joints << "joints_px:\n";
+    for (Side s : sides) {
+      for (int j = 0; j < kJointsPerArm; ++j) {
+        const Eigen::Vector2d uv =
+            *SmallCamera().Project(JointOf(kin.arms[static_cast<int>(s)], j));
+        joints << "  " << JointPixelName(s, j) << ": [" << uv.x() << ", "
+               << uv.y() << "]\n";
+      }
+    }
+    return joints.str();
+  }
+  // An init file with that pose and the hand rectangles of `run` (the
+  // run.json of a track of the sequence).
+  static std::string GroundTruthInit(const nlohmann::json& run) {
+    std::ostringstream init;
+    init << GroundTruthPose() << "hand_rect:\n";
     for (const char* side : {"right", "left"}) {
       const auto r = run["hand_rect"][side].get<std::vector<int>>();
       init << "  " << side << ": [" << r[0] << ", " << r[1] << ", " << r[2]
@@ -436,22 +460,8 @@ TEST_F(TrackCommand, LimbLengthsAreFittedToTheJointsOfFrameZero) {
       RunTrack(Seq().string() + " -o " + ref.string() + kFlags + " --force"),
       0);
   const auto ref_run = nlohmann::json::parse(ReadText(ref / "run.json"));
-  // Where the sequence's camera sees the joints of the ground truth's frame
-  // 0, hand tips included.
-  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
-  const Kinematics kin = ForwardKinematics(Model{}, gt.poses[0]);
-  std::ostringstream joints;
-  joints.precision(17);
-  joints << "joints_px:\n";
-  for (Side s : kSides) {
-    for (int j = 0; j < kJointsPerArm; ++j) {
-      const Eigen::Vector2d uv =
-          *SmallCamera().Project(JointOf(kin.arms[static_cast<int>(s)], j));
-      joints << "  " << JointPixelName(s, j) << ": [" << uv.x() << ", "
-             << uv.y() << "]\n";
-    }
-  }
-  const std::string init = GroundTruthInit(ref_run) + joints.str();
+  const std::string init =
+      GroundTruthInit(ref_run) + GroundTruthJoints({Side::kRight, Side::kLeft});
   std::ofstream(Dir() / "init_fit.yaml") << init << "fit_lengths: true\n";
   std::ofstream(Dir() / "init_fit_pose_kept.yaml")
       << init << "fit_lengths: true\npose_sd_deg: 0\n";
@@ -586,21 +596,8 @@ TEST_F(TrackCommand, HandRectanglesComeFromMarkedHands) {
   const auto ref_rect =
       nlohmann::json::parse(ReadText(ref / "run.json"))["hand_rect"]["right"]
           .get<std::vector<int>>();
-  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
-  const Kinematics kin = ForwardKinematics(Model{}, gt.poses[0]);
-  std::ostringstream init;
-  init.precision(17);
-  init << "pose:\n";
-  for (int d = 0; d < kNumDofs; ++d) {
-    init << "  " << kDofNames[d] << ": " << gt.poses[0][d] << "\n";
-  }
-  init << "joints_px:\n";
-  for (int j = 0; j < kJointsPerArm; ++j) {
-    const Eigen::Vector2d uv = *SmallCamera().Project(JointOf(kin.arms[0], j));
-    init << "  " << JointPixelName(Side::kRight, j) << ": [" << uv.x() << ", "
-         << uv.y() << "]\n";
-  }
-  std::ofstream(Dir() / "init_no_rects.yaml") << init.str();
+  std::ofstream(Dir() / "init_no_rects.yaml")
+      << GroundTruthPose() << GroundTruthJoints({Side::kRight});
   const fs::path out = Dir() / "out_rects_from_joints";
   ASSERT_EQ(
       RunTrack(Seq().string() + " -o " + out.string() + " --init " +
