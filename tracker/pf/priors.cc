@@ -92,7 +92,17 @@ double StabilisationCost(const Pose& pose, const Pose& x_def,
 
 double ExtensionCost(const Pose& pose, Side side, double extension_k) {
   const double flex = pose[FirstDof(side)];
-  return flex < 0.0 ? extension_k * flex * flex : 0.0;
+  const double abd = pose[FirstDof(side) + 1];
+  // Flexion moves the elbow forward (flex > 0) or back as long as the arm is
+  // not raised sideways; above the shoulder (abd > 90 deg) the sense flips.
+  // Near abd = 90 deg flexion only turns the upper arm about its own axis
+  // (the elbow moves by |cos abd| per radian), so the charge fades out from
+  // |cos abd| = 0.5 (abd 60 or 120 deg) to zero there.
+  const double c = std::cos(abd);
+  const double back = c >= 0.0 ? -flex : flex;
+  if (!(back > 0.0)) return 0.0;
+  const double fade = std::min(1.0, std::abs(c) / 0.5);
+  return extension_k * fade * fade * back * back;
 }
 
 double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,

@@ -46,7 +46,11 @@ double StabilisationCost(
     const std::array<bool, kNumDofs>& fixed, double k_s,
     const std::array<double, kNumDofs>& weight = UniformDofWeight(1.0));
 
-// extension_k min(0, flex)^2 for the shoulder flexion of `side`.
+// The shoulder-extension prior of `side`: extension_k flex^2 where the upper
+// arm points behind the body's coronal plane (flex < 0 below the shoulder,
+// flex > 0 above it), times min(1, |cos abd| / 0.5)^2, which fades it out
+// between abd = 60 deg and 90 deg (and 120 deg), where flexion turns the upper
+// arm about its own axis and the image cannot tell it from rotation.
 double ExtensionCost(const Pose& pose, Side side, double extension_k);
 
 struct CollisionOptions {

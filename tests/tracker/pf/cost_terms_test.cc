@@ -459,6 +459,61 @@ TEST(Stabilisation, PerDofWeightsScaleEachTerm) {
   EXPECT_NEAR(StabilisationCost(x, def, fixed, 2.0, w), 2.0 * 3.0, 1e-12);
 }
 
+// The shoulder-extension prior: k flex^2 for an arm held back below the
+// shoulder, nothing in front; it fades out towards abd = 90 deg, where
+// flexion turns the upper arm about its own axis, and changes sense above the
+// shoulder.
+TEST(ExtensionPrior, ChargesTheUpperArmHeldBehindTheBody) {
+  const double k = 20.0;
+  for (Side s : kSides) {
+    const int flex = FirstDof(s), abd = FirstDof(s) + 1;
+    Pose x = Pose::Zero();
+    x[abd] = 20 * kDeg;
+    x[flex] = 30 * kDeg;
+    EXPECT_EQ(ExtensionCost(x, s, k), 0.0);
+    x[flex] = -30 * kDeg;
+    EXPECT_DOUBLE_EQ(ExtensionCost(x, s, k), k * x[flex] * x[flex]);
+    EXPECT_EQ(ExtensionCost(x, s, 0.0), 0.0);
+    // The other arm's DOFs do not count.
+    Pose other = Pose::Zero();
+    other[FirstDof(s == Side::kRight ? Side::kLeft : Side::kRight)] =
+        -30 * kDeg;
+    EXPECT_EQ(ExtensionCost(other, s, k), 0.0);
+    // Full charge up to abd = 60 deg, half of |cos abd| = 0.5 (squared) at
+    // abd = acos(0.25), none at 90 deg.
+    x[abd] = 60 * kDeg;
+    EXPECT_NEAR(ExtensionCost(x, s, k), k * x[flex] * x[flex], 1e-9);
+    x[abd] = std::acos(0.25);
+    EXPECT_NEAR(ExtensionCost(x, s, k), 0.25 * k * x[flex] * x[flex], 1e-9);
+    x[abd] = 90 * kDeg;
+    EXPECT_NEAR(ExtensionCost(x, s, k), 0.0, 1e-12);
+    // Above the shoulder a negative flexion points the arm forward, a positive
+    // one back.
+    x[abd] = 150 * kDeg;
+    x[flex] = -30 * kDeg;
+    EXPECT_EQ(ExtensionCost(x, s, k), 0.0);
+    x[flex] = 30 * kDeg;
+    EXPECT_DOUBLE_EQ(ExtensionCost(x, s, k), k * x[flex] * x[flex]);
+    // It follows the elbow: the charged poses are those whose elbow lies
+    // behind the shoulder's coronal plane.
+    for (double a = -40; a <= 170; a += 10) {
+      for (double f = -60; f <= 60; f += 10) {
+        x[abd] = a * kDeg;
+        x[flex] = f * kDeg;
+        const Kinematics kin = ForwardKinematics(Model(), x);
+        const double z_elbow =
+            kin.world_from_part[Index(Forearm(s))].translation().z() -
+            kin.world_from_part[Index(UpperArm(s))].translation().z();
+        if (ExtensionCost(x, s, k) > 0.0) {
+          EXPECT_LT(z_elbow, 0.0) << "abd " << a << " flex " << f;
+        } else if (std::abs(z_elbow) > 1e-9) {
+          EXPECT_GT(z_elbow, 0.0) << "abd " << a << " flex " << f;
+        }
+      }
+    }
+  }
+}
+
 TEST(Collision, RestPoseIsFree) {
   const Model model;
   EXPECT_FALSE(InCollision(model, ForwardKinematics(model, Pose::Zero()), {}));
