@@ -97,11 +97,12 @@ double ExtensionCost(const Pose& pose, Side side, double extension_k) {
   // not raised sideways; above the shoulder (abd > 90 deg) the sense flips.
   // Near abd = 90 deg flexion only turns the upper arm about its own axis
   // (the elbow moves by |cos abd| per radian), so the charge fades out from
-  // |cos abd| = 0.5 (abd 60 or 120 deg) to zero there.
+  // |cos abd| = kFadeFrom (abd 60 or 120 deg) to zero there.
+  constexpr double kFadeFrom = 0.5;
   const double c = std::cos(abd);
   const double back = c >= 0.0 ? -flex : flex;
   if (!(back > 0.0)) return 0.0;
-  const double fade = std::min(1.0, std::abs(c) / 0.5);
+  const double fade = std::min(1.0, std::abs(c) / kFadeFrom);
   return extension_k * fade * fade * back * back;
 }
 

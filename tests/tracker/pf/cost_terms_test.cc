@@ -479,8 +479,8 @@ TEST(ExtensionPrior, ChargesTheUpperArmHeldBehindTheBody) {
     other[FirstDof(s == Side::kRight ? Side::kLeft : Side::kRight)] =
         -30 * kDeg;
     EXPECT_EQ(ExtensionCost(other, s, k), 0.0);
-    // Full charge up to abd = 60 deg, half of |cos abd| = 0.5 (squared) at
-    // abd = acos(0.25), none at 90 deg.
+    // Full charge up to abd = 60 deg (|cos abd| = 0.5); at |cos abd| = 0.25,
+    // half-way to 90 deg in the fade, a quarter of it; none at 90 deg.
     x[abd] = 60 * kDeg;
     EXPECT_NEAR(ExtensionCost(x, s, k), k * x[flex] * x[flex], 1e-9);
     x[abd] = std::acos(0.25);
