@@ -32,10 +32,10 @@ struct StabilisationOptions {
   bool to_last_estimate = false;  // x_def: the last estimate, not rest_pose
   // Per-DOF factors on k_s (eq. 14 with a diagonal weight); 1 = the paper's.
   std::array<double, kNumDofs> dof_weight = UniformDofWeight(1.0);
-  // Beyond-paper: k_ext min(0, shoulder_flex)^2 per free arm, a weak prior
-  // against shoulder extension (the arm swung behind the body plane). From a
-  // camera in front, an arm swung forward by t and one swung back by t
-  // project almost alike; people gesture in front of the body. 0 = off.
+  // Beyond-paper: a weak prior against shoulder extension (the upper arm
+  // swung behind the body's coronal plane), ExtensionCost below, per free
+  // arm. From a camera in front, an arm swung forward by t and one swung back
+  // by t project almost alike; people gesture in front of the body. 0 = off.
   double extension_k = 20.0;
   void Check(const std::string& source = "tracker config") const;
 };
