@@ -22,6 +22,7 @@ filter:                   # section IV, eq. (11)
   anneal_rate: 0.5        # beta_l = anneal_rate^(layers-1-l)
   anneal_noise: 0.5       # diffusion before layer l: process_noise * anneal_noise^l
   partitioned: true       # beyond-paper: resample each arm by its own cost terms
+  smoothing_lag: 4        # beyond-paper: frame k's estimate from frame k+4's weights (0 = none, live)
 
 features:                 # sections IV-A and IV-C
   blur_sigma_px: 1.0

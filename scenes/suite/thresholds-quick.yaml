@@ -6,22 +6,22 @@
 # Every bound comes from measured results of the tracker it guards, never
 # raised to make a failing run pass. Measured 2026-12-25 with seeds 1, 2 and 3
 # (the seed spread shows how far a change that only reshuffles random numbers
-# moves each figure), last after the shoulder-extension prior was made to
-# fade out towards an arm raised sideways. Each bound is the smaller (for
+# moves each figure), last after fixed-lag smoothing of the estimate
+# (filter.smoothing_lag 4) became the default. Each bound is the smaller (for
 # PCK3D the larger) of its earlier value and the margin rule below applied to
 # these figures, so no bound rose:
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
-#   arms_crossing           7.50/ 7.75/ 7.02       70.8/  76.7/  67.9     0.383        0.167
-#   distractor              2.15/ 2.19/ 2.46       18.7/  17.0/  21.8     0.897        0.000
-#   fast_blur              15.18/19.35/17.83      181.4/ 210.8/ 203.4     0.306        0.883
-#   low_light_noise         1.85/ 1.75/ 1.62       15.3/  15.2/  13.0     0.978        0.000
-#   mocap_cmu_131          12.97/15.06/14.26      165.6/ 188.9/ 175.9     0.072        0.900
-#   one_arm_clutter         1.84/ 1.72/ 1.85       14.0/  12.4/  15.5     0.972        0.000
-#   one_arm_plain           1.45/ 1.27/ 1.41       11.8/  11.9/  12.3     0.994        0.000
-#   reach_out_of_plane      3.92/ 4.60/ 5.24       24.5/  28.2/  29.3     0.778        0.000
-#   two_arms_clutter        4.80/ 4.56/ 4.78       66.8/  64.4/  68.3     0.628        0.250
-#   two_arms_mild_clutter   2.06/ 1.99/ 1.91       19.5/  17.6/  17.1     0.925        0.000
+#   arms_crossing           7.17/ 7.24/ 6.43       62.6/  67.7/  58.2     0.450        0.083
+#   distractor              1.89/ 1.91/ 1.97       15.0/  14.0/  16.0     0.950        0.000
+#   fast_blur              15.76/19.82/18.60      189.3/ 218.7/ 217.9     0.311        0.883
+#   low_light_noise         1.61/ 1.70/ 1.59       13.0/  14.5/  12.9     0.992        0.000
+#   mocap_cmu_131          12.50/15.42/14.05      170.4/ 194.0/ 182.3     0.044        0.933
+#   one_arm_clutter         1.79/ 1.45/ 1.73       12.5/  11.6/  15.4     0.989        0.000
+#   one_arm_plain           1.22/ 1.14/ 1.12       10.8/  13.0/   9.3     0.994        0.000
+#   reach_out_of_plane      2.66/ 3.11/ 3.83       16.5/  20.7/  20.6     0.861        0.000
+#   two_arms_clutter        3.86/ 3.57/ 4.14       50.2/  49.4/  54.3     0.706        0.233
+#   two_arms_mild_clutter   1.94/ 1.80/ 1.92       16.1/  15.8/  16.2     0.981        0.000
 #
 # Margin: MAE and MPJPE at most 1.25 x the worst of the three seeds; PCK3D at
 # least the worst seed - 0.10; lost fraction at most the worst seed + 0.10
@@ -33,22 +33,22 @@ skipped_frames: {max: 0}
 
 per_scene:
   arms_crossing:
-    {mae_deg: {max: 9.7}, mpjpe_mm: {max: 93}, pck3d: {min: 0.29}, lost_fraction: {max: 0.20}}
+    {mae_deg: {max: 9.1}, mpjpe_mm: {max: 85}, pck3d: {min: 0.35}, lost_fraction: {max: 0.19}}
   distractor:
-    {mae_deg: {max: 3.1}, mpjpe_mm: {max: 28}, pck3d: {min: 0.79}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 2.5}, mpjpe_mm: {max: 20}, pck3d: {min: 0.85}, lost_fraction: {max: 0.10}}
   fast_blur:
-    {mae_deg: {max: 20.1}, mpjpe_mm: {max: 236}, pck3d: {min: 0.20}, lost_fraction: {max: 0.94}}
+    {mae_deg: {max: 20.1}, mpjpe_mm: {max: 236}, pck3d: {min: 0.21}, lost_fraction: {max: 0.94}}
   low_light_noise:
-    {mae_deg: {max: 2.4}, mpjpe_mm: {max: 20}, pck3d: {min: 0.87}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 2.2}, mpjpe_mm: {max: 19}, pck3d: {min: 0.89}, lost_fraction: {max: 0.10}}
   mocap_cmu_131:
     {mae_deg: {max: 18.9}, mpjpe_mm: {max: 237}, lost_fraction: {max: 0.99}}
   one_arm_clutter:
-    {mae_deg: {max: 2.4}, mpjpe_mm: {max: 20}, pck3d: {min: 0.87}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 2.3}, mpjpe_mm: {max: 20}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}
   one_arm_plain:
-    {mae_deg: {max: 1.8}, mpjpe_mm: {max: 16}, pck3d: {min: 0.90}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 1.6}, mpjpe_mm: {max: 16}, pck3d: {min: 0.90}, lost_fraction: {max: 0.10}}
   reach_out_of_plane:
-    {mae_deg: {max: 6.4}, mpjpe_mm: {max: 37}, pck3d: {min: 0.67}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 4.8}, mpjpe_mm: {max: 26}, pck3d: {min: 0.76}, lost_fraction: {max: 0.10}}
   two_arms_clutter:
-    {mae_deg: {max: 6.0}, mpjpe_mm: {max: 86}, pck3d: {min: 0.52}, lost_fraction: {max: 0.35}}
+    {mae_deg: {max: 5.2}, mpjpe_mm: {max: 68}, pck3d: {min: 0.60}, lost_fraction: {max: 0.34}}
   two_arms_mild_clutter:
-    {mae_deg: {max: 2.6}, mpjpe_mm: {max: 25}, pck3d: {min: 0.82}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 2.5}, mpjpe_mm: {max: 21}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}

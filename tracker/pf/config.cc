@@ -108,6 +108,7 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     c.filter.anneal_rate = m.Double("anneal_rate", c.filter.anneal_rate);
     c.filter.anneal_noise = m.Double("anneal_noise", c.filter.anneal_noise);
     c.filter.partitioned = m.Bool("partitioned", c.filter.partitioned);
+    c.filter.smoothing_lag = m.Int("smoothing_lag", c.filter.smoothing_lag);
     m.CheckNoUnknownKeys();
   }
   {
@@ -239,7 +240,8 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"layers", c.filter.layers},
         {"anneal_rate", c.filter.anneal_rate},
         {"anneal_noise", c.filter.anneal_noise},
-        {"partitioned", c.filter.partitioned}}},
+        {"partitioned", c.filter.partitioned},
+        {"smoothing_lag", c.filter.smoothing_lag}}},
       {"features",
        {{"blur_sigma_px", f.blur_sigma_px},
         {"canny_low", f.canny_low},

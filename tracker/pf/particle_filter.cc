@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "tracker/model/error.h"
 #include "tracker/pf/depth_flip.h"
@@ -51,6 +53,10 @@ void ParticleFilterOptions::Check(const std::string& source) const {
             "filter.process_noise_deg." + std::string(kDofNames[i]),
             "must be finite and >= 0");
   }
+  Require(smoothing_lag >= 0 && smoothing_lag <= kMaxSmoothingLag, source,
+          "filter.smoothing_lag",
+          "must be in [0, " + std::to_string(kMaxSmoothingLag) + "], got " +
+              std::to_string(smoothing_lag));
   Require(std::isfinite(estimate_fraction) && estimate_fraction >= 0.0 &&
               estimate_fraction <= 1.0,
           source, "filter.estimate_fraction", "must be in [0, 1]");
@@ -118,6 +124,9 @@ ParticleFilter::ParticleFilter(const Model& model,
     proposal_cost_[s].assign(n, 0.0);
   }
   ancestors_.reserve(n);
+  history_.assign(static_cast<std::size_t>(n) * options_.smoothing_lag,
+                  Pose::Zero());
+  scratch_history_ = history_;
   for (Side s : kSides) {
     bool free = true;
     for (int d = FirstDof(s); d < FirstDof(s) + kDofsPerArm; ++d) {
@@ -133,8 +142,12 @@ void ParticleFilter::Initialise(const Pose& pose) {
   const int n = options_.particles;
   std::fill(x_.begin(), x_.end(), initial_);
   std::fill(x_prev_.begin(), x_prev_.end(), initial_);
+  std::fill(history_.begin(), history_.end(), initial_);
   std::fill(log_w_.begin(), log_w_.end(), -std::log(static_cast<double>(n)));
   std::fill(w_.begin(), w_.end(), 1.0 / n);
+  lagged_w_ = w_;
+  lagged_arm_w_ = arm_w_;
+  lagged_from_scratch_ = false;
 }
 
 Pose ParticleFilter::Reflect(Pose p) const {
@@ -162,10 +175,17 @@ void ParticleFilter::Predict(int frame, bool measure) {
   const double stay_cost = flips ? std::log((1.0 - options_.flip_fraction) /
                                             (1.0 - options_.flip_prior))
                                  : 0.0;
+  const int lag = options_.smoothing_lag;
   pool_->ParallelFor(options_.particles, [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) {
       Stream rng(StreamKey(options_.seed, static_cast<std::uint64_t>(frame), 0,
                            static_cast<std::uint64_t>(i)));
+      if (lag > 0) {
+        // The particle's current state becomes its ancestor one frame back.
+        Pose* h = &history_[static_cast<std::size_t>(i) * lag];
+        std::copy_backward(h, h + lag - 1, h + lag);
+        h[0] = x_[i];
+      }
       Pose next;
       const bool from_estimate = fraction > 0.0 && rng.Uniform() < fraction;
       if (from_estimate) {
@@ -311,43 +331,74 @@ double ParticleFilter::Weigh(double beta, bool accumulate) {
 }
 
 void ParticleFilter::ComputeEstimate() {
+  estimate_ = EstimateOf(x_, 1, 0, w_, arm_w_);
+  // The weights LaggedEstimate uses until the next step: these, before any
+  // resampling that follows.
+  if (options_.smoothing_lag > 0) {
+    lagged_w_ = w_;
+    lagged_arm_w_ = arm_w_;
+    lagged_from_scratch_ = false;
+  }
+}
+
+Pose ParticleFilter::EstimateOf(
+    const std::vector<Pose>& states, int stride, int offset,
+    const std::vector<double>& w_all,
+    const std::array<std::vector<double>, 2>& arm_w) const {
   const int n = options_.particles;
+  const auto state = [&](int i) -> const Pose& {
+    return states[static_cast<std::size_t>(i) * stride + offset];
+  };
+  Pose estimate = Pose::Zero();
   if (options_.estimate == EstimateMode::kMap) {
     if (options_.partitioned) {
       for (int a = 0; a < 2; ++a) {
         int best = 0;
         for (int i = 1; i < n; ++i) {
-          if (arm_w_[a][i] > arm_w_[a][best]) best = i;
+          if (arm_w[a][i] > arm_w[a][best]) best = i;
         }
-        estimate_.segment<kDofsPerArm>(a * kDofsPerArm) =
-            x_[best].segment<kDofsPerArm>(a * kDofsPerArm);
+        estimate.segment<kDofsPerArm>(a * kDofsPerArm) =
+            state(best).segment<kDofsPerArm>(a * kDofsPerArm);
       }
     } else {
       int best = 0;
       for (int i = 1; i < n; ++i) {
-        if (w_[i] > w_[best]) best = i;
+        if (w_all[i] > w_all[best]) best = i;
       }
-      estimate_ = x_[best];
+      estimate = state(best);
     }
   } else {
     for (int d = 0; d < kNumDofs; ++d) {
       const std::vector<double>& w =
-          options_.partitioned ? arm_w_[d / kDofsPerArm] : w_;
+          options_.partitioned ? arm_w[d / kDofsPerArm] : w_all;
       double s = 0.0, c = 0.0;
       for (int i = 0; i < n; ++i) {
-        s += w[i] * std::sin(x_[i][d]);
-        c += w[i] * std::cos(x_[i][d]);
+        s += w[i] * std::sin(state(i)[d]);
+        c += w[i] * std::cos(state(i)[d]);
       }
-      estimate_[d] = std::atan2(s, c);
+      estimate[d] = std::atan2(s, c);
     }
   }
   for (int d = 0; d < kNumDofs; ++d) {
-    if (model_.fixed[d]) estimate_[d] = initial_[d];
+    if (model_.fixed[d]) estimate[d] = initial_[d];
   }
+  return estimate;
+}
+
+Pose ParticleFilter::LaggedEstimate(int lag) const {
+  if (lag < 0 || lag > options_.smoothing_lag) {
+    throw std::invalid_argument("LaggedEstimate: lag " + std::to_string(lag) +
+                                " outside [0, smoothing_lag]");
+  }
+  if (lag == 0) return estimate_;
+  // After a resampling, the weighted ancestors are in scratch_history_.
+  return EstimateOf(lagged_from_scratch_ ? scratch_history_ : history_,
+                    options_.smoothing_lag, lag - 1, lagged_w_, lagged_arm_w_);
 }
 
 void ParticleFilter::Resample(int frame, int layer) {
   const int n = options_.particles;
+  const int lag = options_.smoothing_lag;
   Stream rng(StreamKey(options_.seed, static_cast<std::uint64_t>(frame),
                        static_cast<std::uint64_t>(layer), kResampleStream));
   if (options_.partitioned) {
@@ -361,6 +412,12 @@ void ParticleFilter::Resample(int frame, int layer) {
             x_[j].segment<kDofsPerArm>(a * kDofsPerArm);
         scratch_prev_[i].segment<kDofsPerArm>(a * kDofsPerArm) =
             x_prev_[j].segment<kDofsPerArm>(a * kDofsPerArm);
+        for (int l = 0; l < lag; ++l) {
+          scratch_history_[static_cast<std::size_t>(i) * lag + l]
+              .segment<kDofsPerArm>(a * kDofsPerArm) =
+              history_[static_cast<std::size_t>(j) * lag + l]
+                  .segment<kDofsPerArm>(a * kDofsPerArm);
+        }
       }
     }
     for (int a = 0; a < 2; ++a) {
@@ -371,10 +428,14 @@ void ParticleFilter::Resample(int frame, int layer) {
     for (int i = 0; i < n; ++i) {
       scratch_x_[i] = x_[ancestors_[i]];
       scratch_prev_[i] = x_prev_[ancestors_[i]];
+      const std::size_t j = static_cast<std::size_t>(ancestors_[i]);
+      std::copy_n(history_.begin() + j * lag, lag,
+                  scratch_history_.begin() + static_cast<std::size_t>(i) * lag);
     }
   }
   x_.swap(scratch_x_);
   x_prev_.swap(scratch_prev_);
+  history_.swap(scratch_history_);
   // The flip correction is in the weights just used; annealed layers after
   // this resampling start without it.
   for (int a = 0; a < 2; ++a) {
@@ -429,6 +490,7 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
       ess < options_.ess_threshold * options_.particles) {
     Resample(frame, layers);
     summary.resampled = true;
+    lagged_from_scratch_ = options_.smoothing_lag > 0;
   }
   summary.resampling_ms += MsSince(t0);
   return summary;

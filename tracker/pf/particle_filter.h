@@ -102,6 +102,13 @@ struct ParticleFilterOptions {
   // log((1 - flip_fraction) / (1 - flip_prior)), so a flip wins only where
   // the image favours it clearly. flip_prior = flip_fraction: no charge.
   double flip_prior = 0.002;
+  // Beyond-paper fixed-lag smoothing over the particle genealogy: every
+  // particle carries the states of its ancestors over the last
+  // `smoothing_lag` frames, copied with it when it is resampled, so the
+  // weights of frame k give an estimate of frame k - l (LaggedEstimate) that
+  // also draws on frames k - l + 1 .. k. 0 = off.
+  int smoothing_lag = 4;
+  static constexpr int kMaxSmoothingLag = 30;
 
   static std::array<double, kNumDofs> UniformNoise(double sigma);
   // Throws InputError naming the field (with `source` as file).
@@ -141,6 +148,13 @@ class ParticleFilter {
                          const std::function<void()>* alongside = nullptr);
 
   const Pose& estimate() const { return estimate_; }
+  // The estimate of the frame `lag` steps back (0 <= lag <= smoothing_lag)
+  // under the current weights: the weighted circular mean of the particles'
+  // ancestors there (with EstimateMode::kMap, the best particle's ancestor),
+  // per arm with partitioned resampling. LaggedEstimate(0) is estimate().
+  // Before `lag` steps have passed since Initialise, the ancestors are the
+  // initial pose.
+  Pose LaggedEstimate(int lag) const;
   int size() const { return options_.particles; }
   const std::vector<Pose>& particles() const { return x_; }
   // Normalised weights (sum 1).
@@ -156,6 +170,11 @@ class ParticleFilter {
   double Weigh(double beta, bool accumulate);
   static double Normalise(std::vector<double>* log_w, std::vector<double>* w);
   void ComputeEstimate();
+  // The estimate (as ComputeEstimate) over the states
+  // states[i * stride + offset] of particles i.
+  Pose EstimateOf(const std::vector<Pose>& states, int stride, int offset,
+                  const std::vector<double>& w,
+                  const std::array<std::vector<double>, 2>& arm_w) const;
   void Resample(int frame, int layer);
   Pose Reflect(Pose p) const;
 
@@ -168,6 +187,14 @@ class ParticleFilter {
   Pose estimate_ = Pose::Zero();
   std::vector<Pose> x_, x_prev_;
   std::vector<Pose> scratch_x_, scratch_prev_;
+  // Smoothing: history_[i * smoothing_lag + l] is the state of particle i's
+  // ancestor l + 1 frames back.
+  std::vector<Pose> history_, scratch_history_;
+  // The weights of the last estimate, before the resampling that followed
+  // it (if any; then its ancestors are in scratch_history_).
+  std::vector<double> lagged_w_;
+  std::array<std::vector<double>, 2> lagged_arm_w_;
+  bool lagged_from_scratch_ = false;
   std::vector<double> cost_, log_w_, w_;
   std::vector<double> shared_cost_;
   // Importance correction of the flip proposal, per arm and particle.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <functional>
 #include <future>
 #include <opencv2/imgproc.hpp>
@@ -231,6 +232,19 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       a->bad = true;
     }
   };
+  // Overlay frames wait until their estimate is final (smoothing_lag frames
+  // later).
+  const int lag = config.filter.smoothing_lag;
+  std::deque<std::pair<int, cv::Mat>> pending_overlay;
+  const auto write_overlay = [&](int up_to) {
+    while (!pending_overlay.empty() && pending_overlay.front().first <= up_to) {
+      auto& [f, shown] = pending_overlay.front();
+      DrawContours(likelihood.Project(summary.estimate.poses[f]), &shown,
+                   to_input);
+      overlay->Write(shown);
+      pending_overlay.pop_front();
+    }
+  };
   ImageFeatures ahead_features;
   cv::Mat ahead_processed;
   Ahead next;
@@ -275,25 +289,40 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     stat.resampling_ms = step.resampling_ms;
     stat.ess = step.ess;
     stat.min_cost = step.min_cost;
-    stat.ms = MsSince(t0);
-    summary.frames.push_back(stat);
     summary.estimate.frames.push_back(k);
     summary.estimate.poses.push_back(filter.estimate());
+    // With smoothing, frame k - lag is final now (frame 0, the
+    // initialisation, always is).
+    if (lag > 0 && k - lag >= 1) {
+      summary.estimate.poses[k - lag] = filter.LaggedEstimate(lag);
+    }
+    stat.ms = MsSince(t0);
+    summary.frames.push_back(stat);
     if (overlay) {
+      cv::Mat shown;
       if (current.bad) {
-        canvas =
+        shown =
             cv::Mat::zeros(input_camera.height, input_camera.width, CV_8UC3);
       } else {
-        current.frame.copyTo(canvas);
+        current.frame.copyTo(shown);
       }
-      DrawContours(likelihood.Project(filter.estimate()), &canvas, to_input);
-      overlay->Write(canvas);
+      pending_overlay.emplace_back(k, std::move(shown));
+      write_overlay(k - lag);
     }
     char extra[64];
     std::snprintf(extra, sizeof(extra), "ESS %.0f", step.ess);
     progress.Update(k + 1, extra);
   }
-  if (overlay) overlay->Close();
+  // The last frames' estimates under the last weights, each as far back as
+  // the sequence allows.
+  const int last = static_cast<int>(summary.estimate.poses.size()) - 1;
+  for (int l = std::min(lag, last) - 1; l >= 1; --l) {
+    summary.estimate.poses[last - l] = filter.LaggedEstimate(l);
+  }
+  if (overlay) {
+    write_overlay(last);
+    overlay->Close();
+  }
 
   double total_ms = 0.0;
   std::vector<double> ms;

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "tracker/model/error.h"
@@ -288,6 +290,179 @@ TEST(ParticleFilter, WideFractionMixesTheProcessNoise) {
               0.001);
 }
 
+// QuadraticCost split by arm, recording every pose it is asked about in
+// call order (with one worker: particle order).
+class RecordingArmCost : public ParticleCost {
+ public:
+  double Cost(const Pose& pose, int worker) override {
+    double shared = 0.0;
+    std::array<double, 2> arm;
+    CostParts(pose, worker, &shared, &arm);
+    return shared + arm[0] + arm[1];
+  }
+  void CostParts(const Pose& pose, int, double* shared,
+                 std::array<double, 2>* arm) override {
+    poses.push_back(pose);
+    *shared = 0.0;
+    for (int a = 0; a < 2; ++a) {
+      (*arm)[a] = ArmCost(pose, a);
+    }
+  }
+  double ArmCost(const Pose& pose, int a) const {
+    return (pose - target).segment<kDofsPerArm>(a * kDofsPerArm).squaredNorm() /
+           (0.1 * 0.1);
+  }
+  Pose target = Pose::Zero();
+  std::vector<Pose> poses;
+};
+
+// LaggedEstimate against the genealogy rebuilt from outside: the weighted
+// particles of every frame (as the cost saw them), the particles after each
+// resampling, and each resampled particle's parent found by its state.
+void CheckLaggedEstimates(bool partitioned) {
+  ThreadPool pool(1);
+  ParticleFilterOptions o;
+  o.particles = 40;
+  o.seed = 7;
+  o.partitioned = partitioned;
+  o.smoothing_lag = 3;
+  o.process_noise = ParticleFilterOptions::UniformNoise(0.05);
+  ParticleFilter f(FreeModel(), o, &pool);
+  RecordingArmCost cost;
+  f.Initialise(Target(0));
+  // pre[t]: the weighted particles of frame t; post[t]: after resampling.
+  std::vector<std::vector<Pose>> pre(1), post(1, f.particles());
+  int checked = 0;
+  for (int k = 1; k < 12; ++k) {
+    cost.target = Target(k);
+    cost.poses.clear();
+    f.Step(k, &cost);
+    ASSERT_EQ(cost.poses.size(), static_cast<std::size_t>(o.particles));
+    pre.push_back(cost.poses);
+    post.push_back(f.particles());
+    // Groups of DOFs resampled together: each arm, or the whole pose.
+    const int groups = partitioned ? 2 : 1;
+    const int width = partitioned ? kDofsPerArm : kNumDofs;
+    for (int l = 1; l <= o.smoothing_lag; ++l) {
+      const Pose lagged = f.LaggedEstimate(l);
+      for (int g = 0; g < groups; ++g) {
+        const int first = g * width;
+        std::vector<double> w(o.particles);
+        double best = std::numeric_limits<double>::infinity();
+        for (int j = 0; j < o.particles; ++j) {
+          w[j] = partitioned
+                     ? cost.ArmCost(pre[k][j], g)
+                     : cost.ArmCost(pre[k][j], 0) + cost.ArmCost(pre[k][j], 1);
+          best = std::min(best, w[j]);
+        }
+        double sum = 0.0;
+        for (double& x : w) sum += (x = std::exp(-(x - best)));
+        std::vector<Pose> ancestor(o.particles);
+        for (int j = 0; j < o.particles; ++j) {
+          // pre[k][j] was predicted from post[k - 1][j]; post[t][i] is a
+          // copy of some pre[t][m], whose parent is post[t - 1][m].
+          int index = j;
+          for (int t = k - 1; t > std::max(k - l, 0); --t) {
+            int parent = -1;
+            for (int m = 0; m < o.particles; ++m) {
+              if (pre[t][m].segment(first, width) ==
+                  post[t][index].segment(first, width)) {
+                parent = m;
+              }
+            }
+            ASSERT_GE(parent, 0) << "frame " << t;
+            index = parent;
+          }
+          ancestor[j] = post[std::max(k - l, 0)][index];
+        }
+        for (int d = first; d < first + width; ++d) {
+          double sn = 0.0, cs = 0.0;
+          for (int j = 0; j < o.particles; ++j) {
+            sn += w[j] / sum * std::sin(ancestor[j][d]);
+            cs += w[j] / sum * std::cos(ancestor[j][d]);
+          }
+          EXPECT_NEAR(lagged[d], std::atan2(sn, cs), 1e-9)
+              << "frame " << k << " lag " << l << " dof " << d;
+          ++checked;
+        }
+      }
+    }
+    EXPECT_EQ(f.LaggedEstimate(0), f.estimate());
+  }
+  EXPECT_EQ(checked, 11 * 3 * kNumDofs);
+}
+
+TEST(ParticleFilter, LaggedEstimatesFollowTheGenealogy) {
+  CheckLaggedEstimates(false);
+}
+
+TEST(ParticleFilter, LaggedEstimatesFollowEachArmsGenealogy) {
+  CheckLaggedEstimates(true);
+}
+
+TEST(ParticleFilter, SmoothingLeavesTheFilterUnchanged) {
+  std::vector<Pose> runs[2];
+  for (int r = 0; r < 2; ++r) {
+    ThreadPool pool(2);
+    ParticleFilterOptions o;
+    o.particles = 80;
+    o.smoothing_lag = r == 0 ? 0 : 5;
+    ParticleFilter f(FreeModel(), o, &pool);
+    QuadraticCost cost(0.1);
+    f.Initialise(Target(0));
+    for (int k = 1; k < 20; ++k) {
+      cost.target = Target(k);
+      f.Step(k, &cost, k % 7 != 0);
+      runs[r].push_back(f.estimate());
+      for (const Pose& p : f.particles()) runs[r].push_back(p);
+    }
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(runs[0][i], runs[1][i]) << i;
+  }
+}
+
+// A target drifting at constant speed, seen through a likelihood that is
+// broad against the process noise: the filter's estimate of frame t, a
+// prediction corrected by a weak measurement, trails the target. The
+// smoothed estimate of frame t also weighs the frames after it, which tell
+// the lineages that kept up from those that fell behind. (Where the
+// likelihood is sharp against the noise, the weights pick few lineages and
+// smoothing adds their noise instead: docs/tracker.md.)
+TEST(ParticleFilter, SmoothedEstimatesCatchUpWithADriftingTarget) {
+  ThreadPool pool(2);
+  ParticleFilterOptions o;
+  o.particles = 300;
+  o.smoothing_lag = 4;
+  o.process_noise = ParticleFilterOptions::UniformNoise(0.05);
+  ParticleFilter f(FreeModel(), o, &pool);
+  QuadraticCost cost(0.4);
+  const auto target = [](int k) {
+    Pose p;
+    for (int d = 0; d < kNumDofs; ++d) {
+      p[d] = (d % 2 ? 0.005 : -0.005) * k + 0.3 * std::sin(0.1 * k + d);
+    }
+    return p;
+  };
+  f.Initialise(target(0));
+  std::vector<Pose> filtered(1, f.estimate());
+  double filtered_err = 0.0, smoothed_err = 0.0;
+  for (int k = 1; k < 120; ++k) {
+    cost.target = target(k);
+    f.Step(k, &cost);
+    filtered.push_back(f.estimate());
+    const int t = k - o.smoothing_lag;
+    if (t >= 5) {
+      filtered_err += (filtered[t] - target(t)).norm();
+      smoothed_err += (f.LaggedEstimate(o.smoothing_lag) - target(t)).norm();
+    }
+  }
+  EXPECT_LT(smoothed_err, 0.8 * filtered_err);
+  EXPECT_THROW(f.LaggedEstimate(5), std::invalid_argument);
+  EXPECT_THROW(f.LaggedEstimate(-1), std::invalid_argument);
+}
+
 TEST(ParticleFilterOptions, CheckNamesTheField) {
   ParticleFilterOptions o;
   o.particles = 0;
@@ -302,6 +477,17 @@ TEST(ParticleFilterOptions, CheckNamesTheField) {
   EXPECT_THROW(o.Check(), InputError);
   o = ParticleFilterOptions{};
   o.layers = 0;
+  EXPECT_THROW(o.Check(), InputError);
+  o = ParticleFilterOptions{};
+  o.smoothing_lag = ParticleFilterOptions::kMaxSmoothingLag + 1;
+  try {
+    o.Check("x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("filter.smoothing_lag"),
+              std::string::npos);
+  }
+  o.smoothing_lag = -1;
   EXPECT_THROW(o.Check(), InputError);
   o = ParticleFilterOptions{};
   o.wide_fraction = 1.5;

@@ -212,6 +212,54 @@ TEST(Track, LookAheadGivesTheSameTrack) {
   fs::remove_all(dir);
 }
 
+// filter.smoothing_lag L: the estimate of frame k is revised once, at frame
+// k + L, from the weights there; the filter itself runs as without it, so
+// the last frame (and frame 0) stay the same bit for bit. The overlay waits
+// for the revised estimates and still has every frame, in order.
+TEST(Track, SmoothingRevisesEarlierFramesOnly) {
+  const fs::path dir = TempDir("track_smooth");
+  testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(320, 240),
+                             12, false);
+  TrackSummary results[2];
+  for (int r = 0; r < 2; ++r) {
+    TrackSetup setup = SequenceSetup(dir / "seq");
+    TrackRunOptions o;
+    o.config.filter.particles = 100;
+    o.config.filter.smoothing_lag = r == 0 ? 0 : 3;
+    o.threads = 2;
+    o.quiet = true;
+    o.overlay_dir = dir / ("overlay" + std::to_string(r));
+    o.overlay_images = true;
+    results[r] = Track(&setup, o);
+  }
+  ASSERT_EQ(results[0].estimate.poses.size(), 12u);
+  ASSERT_EQ(results[1].estimate.poses.size(), 12u);
+  EXPECT_EQ(results[0].estimate.poses[0], results[1].estimate.poses[0]);
+  EXPECT_EQ(results[0].estimate.poses[11], results[1].estimate.poses[11]);
+  int revised = 0;
+  for (int k = 1; k < 11; ++k) {
+    revised += results[0].estimate.poses[k] != results[1].estimate.poses[k];
+  }
+  EXPECT_EQ(revised, 10);
+  for (int r = 0; r < 2; ++r) {
+    for (int k = 0; k < 12; ++k) {
+      EXPECT_TRUE(fs::exists(dir / ("overlay" + std::to_string(r)) / "overlay" /
+                             FrameFileName(k)))
+          << r << " " << k;
+    }
+  }
+  for (int k : {0, 11}) {
+    const cv::Mat a =
+        cv::imread((dir / "overlay0" / "overlay" / FrameFileName(k)).string());
+    const cv::Mat b =
+        cv::imread((dir / "overlay1" / "overlay" / FrameFileName(k)).string());
+    ASSERT_FALSE(a.empty());
+    ASSERT_FALSE(b.empty());
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "frame " << k;
+  }
+  fs::remove_all(dir);
+}
+
 // Frames at twice the VGA resolution and focal length are measured at about
 // VGA size (features.scale auto), and the result is still a good track.
 TEST(Track, SharpFramesAreProcessedAtTheReferenceScale) {
@@ -689,8 +737,12 @@ TEST_F(TrackCommand, SkipBadFramesPredictsThroughThem) {
   // Two in a row right after the first frame, and the last: the next
   // frame's edges are computed during a frame's weighting, and a skipped
   // frame must neither use nor lose them. Whether the last frame is readable
-  // changes nothing before it: with only 1 and 2 unreadable, frames 0-4 come
-  // out the same, and frame 5 is measured instead of predicted.
+  // changes nothing of the filter before it: with only 1 and 2 unreadable,
+  // frames 0-4 come out the same, and frame 5 is measured instead of
+  // predicted. (Without smoothing: with it, the last frame's weights revise
+  // the estimates of the frames within the lag before it.)
+  const fs::path config = Dir() / "no_smoothing.yaml";
+  std::ofstream(config) << "filter: {smoothing_lag: 0}\n";
   const auto track_without = [&](const std::string& name,
                                  const std::vector<int>& unreadable) {
     const fs::path seq = Copy("seq_" + name);
@@ -700,7 +752,7 @@ TEST_F(TrackCommand, SkipBadFramesPredictsThroughThem) {
     }
     const fs::path dir = Dir() / ("out_" + name);
     EXPECT_EQ(RunTrack(seq.string() + " -o " + dir.string() + kFlags +
-                       " --skip-bad-frames"),
+                       " --skip-bad-frames --config " + config.string()),
               0);
     const auto run = nlohmann::json::parse(ReadText(dir / "run.json"));
     EXPECT_EQ(run["skipped_frames"].get<std::vector<int>>(), unreadable);
