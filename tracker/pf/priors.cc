@@ -13,8 +13,8 @@ struct Capsule {
   double r;
 };
 
-Capsule CapsuleOf(const Model& model, const Kinematics& kin, PartId part) {
-  const std::array<PartShape, kNumParts> shapes = model.Shapes();
+Capsule CapsuleOf(const std::array<PartShape, kNumParts>& shapes,
+                  const Kinematics& kin, PartId part) {
   const PartShape& s = shapes[Index(part)];
   const Eigen::Isometry3d& T = kin.world_from_part[Index(part)];
   Capsule c;
@@ -146,11 +146,12 @@ bool InCollision(const Model& model, const Kinematics& kin,
     return true;
   };
   if (kind != nullptr) *kind = CollisionKind::kNone;
+  const std::array<PartShape, kNumParts> shapes = model.Shapes();
   std::array<std::array<Capsule, 3>, 2> arms;
   for (Side s : kSides) {
-    arms[static_cast<int>(s)] = {CapsuleOf(model, kin, UpperArm(s)),
-                                 CapsuleOf(model, kin, Forearm(s)),
-                                 CapsuleOf(model, kin, Hand(s))};
+    arms[static_cast<int>(s)] = {CapsuleOf(shapes, kin, UpperArm(s)),
+                                 CapsuleOf(shapes, kin, Forearm(s)),
+                                 CapsuleOf(shapes, kin, Hand(s))};
   }
   // Arm against arm.
   for (const Capsule& p : arms[0]) {
@@ -164,18 +165,45 @@ bool InCollision(const Model& model, const Kinematics& kin,
       kin.world_from_part[Index(PartId::kTorso)].inverse();
   const Eigen::Isometry3d head_from_world =
       kin.world_from_part[Index(PartId::kHead)].inverse();
+  // Bounds that skip the sampled tests of a capsule that cannot pass them:
+  // a point that HitsTorso accepts lies within torso_reach + r - m of the
+  // torso's axis segment, one that HitsHead accepts within head_reach + r - m
+  // of the head's centre. The samples lie on the capsule's segment, so a
+  // segment farther away than that (by more than rounding) has none that hit.
+  constexpr double kSlack = 1e-9;
+  const PartDims& torso = model.torso.body;
+  const PartDims& head = model.head.body;
+  const Eigen::Isometry3d& world_from_torso =
+      kin.world_from_part[Index(PartId::kTorso)];
+  const Eigen::Vector3d torso_bottom = world_from_torso.translation();
+  const Eigen::Vector3d torso_top =
+      world_from_torso * Eigen::Vector3d(0.0, 0.0, torso.length);
+  const double torso_reach =
+      std::max(torso.radius0, torso.radius1) * std::max(1.0, torso.aspect);
+  const Eigen::Vector3d head_centre =
+      kin.world_from_part[Index(PartId::kHead)] *
+      Eigen::Vector3d(0.0, 0.0, 0.5 * head.length);
+  const double head_reach =
+      std::max({head.radius0, head.aspect * head.radius0, 0.5 * head.length});
   const int n = options.torso_samples;
   for (const auto& arm : arms) {
     for (int k = 0; k < 3; ++k) {
       const Capsule& c = arm[k];
+      const bool near_torso =
+          k > 0 && SegmentDistance(c.a, c.b, torso_bottom, torso_top) <
+                       torso_reach + c.r - m + kSlack;
+      const bool near_head =
+          SegmentDistance(c.a, c.b, head_centre, head_centre) <
+          head_reach + c.r - m + kSlack;
+      if (!near_torso && !near_head) continue;
       for (int i = 0; i < n; ++i) {
         const double t = static_cast<double>(i) / (n - 1);
         const Eigen::Vector3d x = c.a + t * (c.b - c.a);
         // The upper arm meets the torso at the shoulder: adjacent, skipped.
-        if (k > 0 && HitsTorso(model, torso_from_world, x, c.r, m)) {
+        if (near_torso && HitsTorso(model, torso_from_world, x, c.r, m)) {
           return hit(CollisionKind::kArmTorso);
         }
-        if (HitsHead(model, head_from_world, x, c.r, m)) {
+        if (near_head && HitsHead(model, head_from_world, x, c.r, m)) {
           return hit(CollisionKind::kArmHead);
         }
       }

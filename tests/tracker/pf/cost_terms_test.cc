@@ -544,6 +544,104 @@ TEST(Collision, HandsCrossingInFront) {
   EXPECT_FALSE(InCollision(model, ForwardKinematics(model, y), {}));
 }
 
+// eq. (15) as the sampled tests say, with nothing skipped: arm capsules
+// against each other, then every sample of every capsule against the torso
+// (not the upper arm, which meets it at the shoulder) and the head.
+CollisionKind ReferenceCollision(const Model& model, const Kinematics& kin,
+                                 const CollisionOptions& o) {
+  const auto shapes = model.Shapes();
+  struct Cap {
+    Eigen::Vector3d a, b;
+    double r;
+  };
+  std::array<std::array<Cap, 3>, 2> arms;
+  for (Side s : kSides) {
+    int k = 0;
+    for (PartId part : {UpperArm(s), Forearm(s), Hand(s)}) {
+      const PartShape& sh = shapes[Index(part)];
+      const Eigen::Isometry3d& t = kin.world_from_part[Index(part)];
+      arms[static_cast<int>(s)][k++] = {
+          t.translation(), t * Eigen::Vector3d(0, 0, sh.dims.length),
+          std::max(sh.dims.radius0, sh.type == ShapeType::kCone
+                                        ? sh.dims.radius1
+                                        : sh.dims.radius0)};
+    }
+  }
+  const double m = o.margin_m;
+  for (const Cap& p : arms[0]) {
+    for (const Cap& q : arms[1]) {
+      if (SegmentDistance(p.a, p.b, q.a, q.b) < p.r + q.r - m) {
+        return CollisionKind::kArmArm;
+      }
+    }
+  }
+  const Eigen::Isometry3d torso_inv =
+      kin.world_from_part[Index(PartId::kTorso)].inverse();
+  const Eigen::Isometry3d head_inv =
+      kin.world_from_part[Index(PartId::kHead)].inverse();
+  const PartDims& t = model.torso.body;
+  const PartDims& h = model.head.body;
+  for (const auto& arm : arms) {
+    for (int k = 0; k < 3; ++k) {
+      const Cap& c = arm[k];
+      for (int i = 0; i < o.torso_samples; ++i) {
+        const double u = static_cast<double>(i) / (o.torso_samples - 1);
+        const Eigen::Vector3d x = c.a + u * (c.b - c.a);
+        const Eigen::Vector3d xt = torso_inv * x;
+        if (k > 0 && xt.z() >= 0.0 && xt.z() <= t.length) {
+          const double a =
+              t.radius0 + (t.radius1 - t.radius0) * xt.z() / t.length;
+          const double ra = a + c.r - m, rb = t.aspect * a + c.r - m;
+          if (ra > 0.0 && rb > 0.0 &&
+              std::pow(xt.x() / ra, 2) + std::pow(xt.y() / rb, 2) < 1.0) {
+            return CollisionKind::kArmTorso;
+          }
+        }
+        const Eigen::Vector3d xh = head_inv * x;
+        const double ra = h.radius0 + c.r - m;
+        const double rb = h.aspect * h.radius0 + c.r - m;
+        const double rc = 0.5 * h.length + c.r - m;
+        if (ra > 0.0 && rb > 0.0 && rc > 0.0 &&
+            std::pow(xh.x() / ra, 2) + std::pow(xh.y() / rb, 2) +
+                    std::pow((xh.z() - 0.5 * h.length) / rc, 2) <
+                1.0) {
+          return CollisionKind::kArmHead;
+        }
+      }
+    }
+  }
+  return CollisionKind::kNone;
+}
+
+// InCollision skips the sampled tests of capsules too far from the torso or
+// head to pass them; over random poses it must say exactly what the full
+// tests say, including which fired first.
+TEST(Collision, SameAsTheFullSampledTestsOnRandomPoses) {
+  const Model model;
+  std::mt19937 rng(11);
+  std::array<int, 4> seen{};
+  for (const double margin : {0.03, 0.0}) {
+    CollisionOptions o;
+    o.margin_m = margin;
+    for (int n = 0; n < 20000; ++n) {
+      Pose x;
+      for (int d = 0; d < kNumDofs; ++d) {
+        x[d] = std::uniform_real_distribution<double>(model.limits[d].min,
+                                                      model.limits[d].max)(rng);
+      }
+      const Kinematics kin = ForwardKinematics(model, x);
+      CollisionKind kind = CollisionKind::kNone;
+      const bool hit = InCollision(model, kin, o, &kind);
+      const CollisionKind want = ReferenceCollision(model, kin, o);
+      ASSERT_EQ(kind, want) << "pose " << n << " margin " << margin;
+      ASSERT_EQ(hit, want != CollisionKind::kNone);
+      ++seen[static_cast<int>(want)];
+    }
+  }
+  // Every outcome occurs often enough for the comparison to mean something.
+  for (int k = 0; k < 4; ++k) EXPECT_GT(seen[k], 200) << "kind " << k;
+}
+
 TEST(Collision, SegmentDistance) {
   using V = Eigen::Vector3d;
   EXPECT_NEAR(SegmentDistance(V(0, 0, 0), V(1, 0, 0), V(0, 1, 0), V(1, 1, 0)),
