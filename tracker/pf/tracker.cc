@@ -235,13 +235,16 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   // Overlay frames wait until their estimate is final (smoothing_lag frames
   // later).
   const int lag = config.filter.smoothing_lag;
+  // Written images are kept for reuse, so the buffers are allocated once.
   std::deque<std::pair<int, cv::Mat>> pending_overlay;
+  std::vector<cv::Mat> spare_overlay;
   const auto write_overlay = [&](int up_to) {
     while (!pending_overlay.empty() && pending_overlay.front().first <= up_to) {
       auto& [f, shown] = pending_overlay.front();
       DrawContours(likelihood.Project(summary.estimate.poses[f]), &shown,
                    to_input);
       overlay->Write(shown);
+      spare_overlay.push_back(std::move(shown));
       pending_overlay.pop_front();
     }
   };
@@ -300,9 +303,13 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     summary.frames.push_back(stat);
     if (overlay) {
       cv::Mat shown;
+      if (!spare_overlay.empty()) {
+        shown = std::move(spare_overlay.back());
+        spare_overlay.pop_back();
+      }
       if (current.bad) {
-        shown =
-            cv::Mat::zeros(input_camera.height, input_camera.width, CV_8UC3);
+        shown.create(input_camera.height, input_camera.width, CV_8UC3);
+        shown.setTo(cv::Scalar::all(0));
       } else {
         current.frame.copyTo(shown);
       }

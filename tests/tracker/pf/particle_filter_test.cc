@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "tracker/model/error.h"
@@ -463,15 +464,21 @@ TEST(ParticleFilter, SmoothedEstimatesCatchUpWithADriftingTarget) {
   EXPECT_THROW(f.LaggedEstimate(-1), std::invalid_argument);
 }
 
+// Check() of `o` throws an InputError whose message names `field`.
+void ExpectRejectedNaming(const ParticleFilterOptions& o,
+                          const std::string& field) {
+  try {
+    o.Check("x.yaml");
+    FAIL() << field << " accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
 TEST(ParticleFilterOptions, CheckNamesTheField) {
   ParticleFilterOptions o;
   o.particles = 0;
-  try {
-    o.Check("x.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos);
-  }
+  ExpectRejectedNaming(o, "particles");
   o = ParticleFilterOptions{};
   o.process_noise[3] = std::nan("");
   EXPECT_THROW(o.Check(), InputError);
@@ -480,24 +487,12 @@ TEST(ParticleFilterOptions, CheckNamesTheField) {
   EXPECT_THROW(o.Check(), InputError);
   o = ParticleFilterOptions{};
   o.smoothing_lag = ParticleFilterOptions::kMaxSmoothingLag + 1;
-  try {
-    o.Check("x.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("filter.smoothing_lag"),
-              std::string::npos);
-  }
+  ExpectRejectedNaming(o, "filter.smoothing_lag");
   o.smoothing_lag = -1;
-  EXPECT_THROW(o.Check(), InputError);
+  ExpectRejectedNaming(o, "filter.smoothing_lag");
   o = ParticleFilterOptions{};
   o.wide_fraction = 1.5;
-  try {
-    o.Check("x.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("filter.wide_fraction"),
-              std::string::npos);
-  }
+  ExpectRejectedNaming(o, "filter.wide_fraction");
 }
 
 }  // namespace
