@@ -37,6 +37,9 @@ features:                 # sections IV-A and IV-C
   motion_dilate_px: 1
   scale: auto             # processing resolution: auto | a factor in (0, 2]
   reference_px_per_m: 220.0  # auto: resize when the person is 1.25x off this
+  gain: auto              # grey-level gain: auto (brighten very dark input) | a factor in (0, 8]
+  auto_gain_below: 128.0  # auto: brighten when frame 0's 99th percentile grey level is below this
+  auto_gain_level: 200.0  # auto: ... bringing that percentile up to this level
 
 edges:                    # eqs. (12) and (13)
   sample_step_px: 4.0

@@ -53,6 +53,21 @@ nlohmann::json DofMapJson(const DofValues& values, double unit) {
   return j;
 }
 
+// A key that is `auto` (stored as 0) or a factor in (0, max].
+void ReadAutoOrFactor(YamlMap& m, const std::string& key, double max,
+                      const std::string& range, double* value) {
+  if (!m.Has(key)) return;
+  if (m.String(key, "") == "auto") {
+    *value = 0.0;
+    return;
+  }
+  *value = m.Double(key, *value);
+  if (!(*value > 0.0 && *value <= max)) {
+    m.Fail(key, "must be 'auto' or a number in " + range + ", got " +
+                    std::to_string(*value));
+  }
+}
+
 }  // namespace
 
 TrackerConfig TrackerConfig::Defaults() {
@@ -138,18 +153,11 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     f.motion_min_diff = m.Double("motion_min_diff", f.motion_min_diff);
     f.min_gradient = m.Double("min_gradient", f.min_gradient);
     f.motion_dilate_px = m.Int("motion_dilate_px", f.motion_dilate_px);
-    if (m.Has("scale")) {
-      if (m.String("scale", "") == "auto") {
-        f.scale = 0.0;
-      } else {
-        f.scale = m.Double("scale", f.scale);
-        if (!(f.scale > 0.0 && f.scale <= kMaxProcessingScale)) {
-          m.Fail("scale", "must be 'auto' or a number in (0, 2], got " +
-                              std::to_string(f.scale));
-        }
-      }
-    }
+    ReadAutoOrFactor(m, "scale", kMaxProcessingScale, "(0, 2]", &f.scale);
     f.reference_px_per_m = m.Double("reference_px_per_m", f.reference_px_per_m);
+    ReadAutoOrFactor(m, "gain", kMaxGain, "(0, 8]", &f.gain);
+    f.auto_gain_below = m.Double("auto_gain_below", f.auto_gain_below);
+    f.auto_gain_level = m.Double("auto_gain_level", f.auto_gain_level);
     m.CheckNoUnknownKeys();
   }
   {
@@ -255,7 +263,11 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"motion_dilate_px", f.motion_dilate_px},
         {"scale",
          f.scale == 0.0 ? nlohmann::json("auto") : nlohmann::json(f.scale)},
-        {"reference_px_per_m", f.reference_px_per_m}}},
+        {"reference_px_per_m", f.reference_px_per_m},
+        {"gain",
+         f.gain == 0.0 ? nlohmann::json("auto") : nlohmann::json(f.gain)},
+        {"auto_gain_below", f.auto_gain_below},
+        {"auto_gain_level", f.auto_gain_level}}},
       {"edges",
        {{"sample_step_px", l.edges.sample_step_px},
         {"k_ch", l.edges.k_ch},

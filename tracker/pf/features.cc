@@ -1,7 +1,9 @@
 #include "tracker/pf/features.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 #include <vector>
@@ -46,6 +48,46 @@ void FeatureOptions::Check(const std::string& source) const {
           source, "features.scale", "must be 'auto' or a number in (0, 2]");
   Require(std::isfinite(reference_px_per_m) && reference_px_per_m > 0.0, source,
           "features.reference_px_per_m", "must be > 0");
+  Require(std::isfinite(gain) && gain >= 0.0 && gain <= kMaxGain, source,
+          "features.gain", "must be 'auto' or a number in (0, 8]");
+  Require(std::isfinite(auto_gain_level) && auto_gain_level > 0.0 &&
+              auto_gain_level <= 255.0,
+          source, "features.auto_gain_level", "must be in (0, 255]");
+  Require(std::isfinite(auto_gain_below) && auto_gain_below >= 0.0 &&
+              auto_gain_below <= auto_gain_level,
+          source, "features.auto_gain_below",
+          "must be in [0, features.auto_gain_level]");
+}
+
+ExposureGain ChooseGain(const FeatureOptions& options, const cv::Mat& bgr) {
+  ExposureGain g;
+  if (options.gain > 0.0) {
+    g.gain = options.gain;
+    return g;
+  }
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  std::array<std::int64_t, 256> histogram{};
+  for (int y = 0; y < grey.rows; ++y) {
+    const unsigned char* row = grey.ptr<unsigned char>(y);
+    for (int x = 0; x < grey.cols; ++x) ++histogram[row[x]];
+  }
+  // The smallest level with at least 99 % of the pixels at or below it.
+  const std::int64_t total = static_cast<std::int64_t>(grey.total());
+  std::int64_t below = 0;
+  g.grey_p99 = 255;
+  for (int v = 0; v < 256; ++v) {
+    below += histogram[v];
+    if (100 * below >= 99 * total) {
+      g.grey_p99 = v;
+      break;
+    }
+  }
+  if (g.grey_p99 < options.auto_gain_below) {
+    g.gain =
+        std::min(kMaxGain, options.auto_gain_level / std::max(1, g.grey_p99));
+  }
+  return g;
 }
 
 double PixelsPerMetre(const Camera& camera) {
@@ -113,14 +155,20 @@ cv::Rect ProcessingView::ToInput(const cv::Rect& r) const {
   return cv::Rect(x0, y0, x1 - x0, y1 - y0);
 }
 
-void ProcessingView::Resize(const cv::Mat& frame, cv::Mat* out) const {
+void ProcessingView::Prepare(const cv::Mat& frame, cv::Mat* out) const {
   if (!resized) {
-    *out = frame;
+    if (gain == 1.0) {
+      *out = frame;
+      return;
+    }
+    if (out->data == frame.data) out->release();
+    frame.convertTo(*out, -1, gain);
     return;
   }
   // Area averaging: the anti-aliased downscale; bilinear up.
   cv::resize(frame, *out, cv::Size(camera.width, camera.height), 0.0, 0.0,
              camera.width < frame.cols ? cv::INTER_AREA : cv::INTER_LINEAR);
+  if (gain != 1.0) out->convertTo(*out, -1, gain);
 }
 
 FeatureExtractor::FeatureExtractor(FeatureOptions options) : options_(options) {

@@ -61,6 +61,16 @@ struct FeatureOptions {
   // and distance.
   double scale = 0.0;
   double reference_px_per_m = 220.0;
+  // Exposure (beyond-paper). The grey-level parameters (the Canny and motion
+  // thresholds) and the colour bins assume a normally exposed image. `gain`
+  // > 0 multiplies every frame by that factor (saturating) before its
+  // features; 0 (auto) brightens very dark input only: when the 99th
+  // percentile of frame 0's grey levels is below `auto_gain_below`, every
+  // frame is multiplied by auto_gain_level / that percentile (at most
+  // kMaxGain), and any other input is used as it is.
+  double gain = 0.0;
+  double auto_gain_below = 128.0;
+  double auto_gain_level = 200.0;
 
   void Check(const std::string& source = "tracker config") const;
 };
@@ -71,6 +81,8 @@ inline constexpr double kAutoScaleSlack = 1.25;
 // pixels (the cost of the image features grows with them).
 inline constexpr double kMaxProcessingScale = 2.0;
 inline constexpr double kMaxAutoProcessingPixels = 2.0e6;
+// The largest gain, fixed or auto.
+inline constexpr double kMaxGain = 8.0;
 
 // Where the frames of a camera are processed: the camera for the processing
 // image (RescaleCamera of the input one), and whether frames are resized.
@@ -80,6 +92,7 @@ struct ProcessingView {
   int input_height = 0;
   double scale = 1.0;  // nominal factor (processing / input)
   bool resized = false;
+  double gain = 1.0;  // grey levels are multiplied by it (FeatureOptions)
   // Input pixels per processing pixel, along x and y.
   Eigen::Vector2d InputPerPixel() const {
     return Eigen::Vector2d(static_cast<double>(input_width) / camera.width,
@@ -89,10 +102,20 @@ struct ProcessingView {
   Eigen::Vector2d ToInput(const Eigen::Vector2d& uv) const;
   cv::Rect ToProcessing(const cv::Rect& r) const;
   cv::Rect ToInput(const cv::Rect& r) const;
-  // `frame` (input size) at the processing size; shares data when not
-  // resized.
-  void Resize(const cv::Mat& frame, cv::Mat* out) const;
+  // `frame` (input size) at the processing size and gain; shares data when
+  // neither applies. Otherwise `out` gets its own buffer (reused from call
+  // to call), so it must not share one with an image still in use.
+  void Prepare(const cv::Mat& frame, cv::Mat* out) const;
 };
+
+// The gain FeatureOptions::gain gives for a run whose frame 0 is `bgr`
+// (CV_8UC3), and the 99th percentile of its grey levels (-1 when the gain is
+// fixed and the frame was not looked at).
+struct ExposureGain {
+  double gain = 1.0;
+  int grey_p99 = -1;
+};
+ExposureGain ChooseGain(const FeatureOptions& options, const cv::Mat& bgr);
 
 // The person's scale in the image: focal length over the depth of the body
 // frame's origin (between the shoulders), pixels per metre; 0 when that point

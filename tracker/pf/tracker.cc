@@ -86,7 +86,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   const Camera& input_camera = setup->camera;
   // Frames are measured at the processing size; everything the user sees
   // (hand rectangles, the overlay) is in input pixels.
-  const ProcessingView view = MakeProcessingView(config.features, input_camera);
+  ProcessingView view = MakeProcessingView(config.features, input_camera);
   const Camera& camera = view.camera;
   const Eigen::Vector2d to_input = view.InputPerPixel();
   TrackSummary summary;
@@ -130,7 +130,11 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       throw InputError(setup->frames->name(), "", "has no frames");
     }
     const Clock::time_point t0 = Clock::now();
-    view.Resize(frame, &processed);
+    const ExposureGain exposure = ChooseGain(config.features, frame);
+    view.gain = exposure.gain;
+    summary.gain = exposure.gain;
+    summary.grey_p99 = exposure.grey_p99;
+    view.Prepare(frame, &processed);
     extractor.Compute(processed, &features, &pool);
     FrameStat stat;
     stat.features_ms = MsSince(t0);
@@ -265,7 +269,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     const std::function<void()> look_ahead = [&] {
       if (!options.look_ahead || !next.have || next.bad) return;
       const Clock::time_point ta = Clock::now();
-      view.Resize(next.frame, &ahead_processed);
+      view.Prepare(next.frame, &ahead_processed);
       extractor.ComputeEdges(ahead_processed, &ahead_features, nullptr);
       next.edges = true;
       stat.lookahead_ms = MsSince(ta);
@@ -277,7 +281,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       summary.skipped_frames.push_back(k);
     } else {
       if (!current.edges) {
-        view.Resize(current.frame, &processed);
+        view.Prepare(current.frame, &processed);
         extractor.ComputeEdges(processed, &features, &pool);
       }
       extractor.ComputeDistances(&features, &pool);
@@ -394,7 +398,9 @@ nlohmann::json RunJson(const TrackSummary& summary,
       {"processing",
        {{"width", summary.processing_width},
         {"height", summary.processing_height},
-        {"scale", summary.processing_scale}}},
+        {"scale", summary.processing_scale},
+        {"gain", summary.gain},
+        {"grey_p99", summary.grey_p99}}},
       {"overlay", summary.overlay_target},
       {"timing",
        {{"features_ms", summary.features_ms * per},

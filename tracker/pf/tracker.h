@@ -112,6 +112,10 @@ struct TrackSummary {
   int processing_width = 0;
   int processing_height = 0;
   double processing_scale = 1.0;
+  // The grey-level gain of the features (features.gain) and the 99th
+  // percentile of frame 0's grey levels it was chosen on (-1: fixed gain).
+  double gain = 1.0;
+  int grey_p99 = -1;
   std::string overlay_target;
 };
 

@@ -427,13 +427,14 @@ void BenchmarkParticle(const TrackSetup& setup,
                        const std::vector<cv::Mat>& frames,
                        const TrackerConfig& config) {
   if (frames.size() < 2) return;
-  const ProcessingView view = MakeProcessingView(config.features, setup.camera);
+  ProcessingView view = MakeProcessingView(config.features, setup.camera);
+  view.gain = ChooseGain(config.features, frames[0]).gain;
   FeatureExtractor extractor(config.features);
   ImageFeatures features;
   cv::Mat processed;
-  view.Resize(frames[0], &processed);
+  view.Prepare(frames[0], &processed);
   extractor.Compute(processed, &features, nullptr);
-  view.Resize(frames[1], &processed);
+  view.Prepare(frames[1], &processed);
   extractor.Compute(processed, &features, nullptr);
   Likelihood likelihood(setup.model, view.camera, config.likelihood, 1);
   likelihood.SetFrame(&features, setup.model.rest_pose);
@@ -526,6 +527,14 @@ int Run(const Flags& f) {
   const Camera camera = setup.camera;
   const double fps = setup.fps;
   TrackSummary summary = Track(&setup, options);
+  if (!f.quiet && summary.grey_p99 >= 0 && summary.gain != 1.0) {
+    std::fprintf(stderr,
+                 "qmocap-track: dark input (99th percentile of frame 0's grey "
+                 "levels %d, below features.auto_gain_below %.0f): frames "
+                 "brightened x%.2f for the image features\n",
+                 summary.grey_p99, config.features.auto_gain_below,
+                 summary.gain);
+  }
 
   WritePoseCsv((staged.path() / "estimate.csv").string(), summary.estimate);
   nlohmann::json run = RunJson(summary, options, f.input);

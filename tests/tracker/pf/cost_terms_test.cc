@@ -256,15 +256,108 @@ TEST(ProcessingView, PixelsMapBetweenTheTwoImages) {
   // The frame itself: area-averaged to the processing size.
   cv::Mat frame(big.height, big.width, CV_8UC3, cv::Scalar(10, 20, 30));
   cv::Mat out;
-  v.Resize(frame, &out);
+  v.Prepare(frame, &out);
   EXPECT_EQ(out.cols, v.camera.width);
   EXPECT_EQ(out.rows, v.camera.height);
   EXPECT_EQ(out.at<cv::Vec3b>(7, 9), cv::Vec3b(10, 20, 30));
   // Not resized: the same pixels, not a copy.
   const ProcessingView same = MakeProcessingView(o, Camera::Default());
   cv::Mat vga(480, 640, CV_8UC3), shared;
-  same.Resize(vga, &shared);
+  same.Prepare(vga, &shared);
   EXPECT_EQ(shared.data, vga.data);
+}
+
+TEST(Exposure, AutoGainBrightensDarkFramesOnly) {
+  FeatureOptions o;
+  // 99 % of the pixels at 30, the rest at 200: the percentile is 30.
+  cv::Mat dark(100, 100, CV_8UC3, cv::Scalar(30, 30, 30));
+  dark(cv::Rect(0, 0, 10, 10)).setTo(cv::Scalar(200, 200, 200));
+  ExposureGain g = ChooseGain(o, dark);
+  EXPECT_EQ(g.grey_p99, 30);
+  EXPECT_DOUBLE_EQ(g.gain, o.auto_gain_level / 30.0);
+  // Just below the percentile's threshold and at it.
+  const int below = static_cast<int>(o.auto_gain_below);
+  ASSERT_EQ(below, o.auto_gain_below);
+  cv::Mat grey(100, 100, CV_8UC3, cv::Scalar::all(below - 1));
+  g = ChooseGain(o, grey);
+  EXPECT_EQ(g.grey_p99, below - 1);
+  EXPECT_DOUBLE_EQ(g.gain, o.auto_gain_level / (below - 1));
+  grey.setTo(cv::Scalar::all(below));
+  g = ChooseGain(o, grey);
+  EXPECT_EQ(g.grey_p99, below);
+  EXPECT_EQ(g.gain, 1.0);
+  // A black frame: the largest gain.
+  EXPECT_EQ(ChooseGain(o, cv::Mat(50, 50, CV_8UC3, cv::Scalar(0, 0, 0))).gain,
+            kMaxGain);
+  // A fixed gain does not look at the frame.
+  o.gain = 2.5;
+  g = ChooseGain(o, dark);
+  EXPECT_EQ(g.gain, 2.5);
+  EXPECT_EQ(g.grey_p99, -1);
+  for (const double bad : {-1.0, 9.0, std::nan("")}) {
+    o.gain = bad;
+    EXPECT_THROW(o.Check(), InputError) << bad;
+  }
+  o.gain = 0.0;
+  o.auto_gain_below = o.auto_gain_level + 1.0;
+  try {
+    o.Check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("auto_gain_below"), std::string::npos);
+  }
+}
+
+TEST(Exposure, PrepareAppliesTheGainWithoutTouchingTheFrame) {
+  FeatureOptions o;
+  for (const Camera& input : {Camera::Default(), Camera::Default(1280, 960)}) {
+    ProcessingView v = MakeProcessingView(o, input);
+    v.gain = 3.0;
+    cv::Mat frame(input.height, input.width, CV_8UC3, cv::Scalar(10, 50, 90));
+    cv::Mat out = frame;  // sharing the frame's pixels to start with
+    v.Prepare(frame, &out);
+    EXPECT_NE(out.data, frame.data);
+    EXPECT_EQ(out.cols, v.camera.width);
+    EXPECT_EQ(out.at<cv::Vec3b>(5, 7), cv::Vec3b(30, 150, 255));  // saturated
+    EXPECT_EQ(frame.at<cv::Vec3b>(5, 7), cv::Vec3b(10, 50, 90));
+  }
+}
+
+// The edges of a frame taken at a fifth of the exposure are lost at the
+// default Canny thresholds, and found again with the auto gain.
+TEST(Exposure, GainRecoversTheEdgesOfAnUnderexposedFrame) {
+  cv::Mat bright(240, 320, CV_8UC3, cv::Scalar(120, 110, 100));
+  cv::rectangle(bright, cv::Rect(60, 50, 80, 120), cv::Scalar(170, 150, 140),
+                cv::FILLED);
+  cv::circle(bright, cv::Point(230, 120), 45, cv::Scalar(80, 90, 70),
+             cv::FILLED);
+  cv::Mat dark;
+  bright.convertTo(dark, -1, 0.2);
+  FeatureOptions o;
+  ASSERT_EQ(ChooseGain(o, bright).gain, 1.0);
+  const ExposureGain g = ChooseGain(o, dark);
+  ASSERT_GT(g.gain, 4.0);
+  const auto edges_of = [&](const cv::Mat& frame, double gain) {
+    ProcessingView v = MakeProcessingView(o, Camera::Default(320, 240));
+    v.gain = gain;
+    cv::Mat processed;
+    v.Prepare(frame, &processed);
+    FeatureExtractor fx(o);
+    ImageFeatures f;
+    fx.Compute(processed, &f, nullptr);
+    return f.edges;
+  };
+  const cv::Mat reference = edges_of(bright, 1.0);
+  const int total = cv::countNonZero(reference);
+  ASSERT_GT(total, 400);
+  // The share of the reference edge pixels with an edge pixel within 1 px.
+  const auto found = [&](const cv::Mat& edges) {
+    cv::Mat near;
+    cv::dilate(edges, near, cv::Mat::ones(3, 3, CV_8U));
+    return static_cast<double>(cv::countNonZero(near & reference)) / total;
+  };
+  EXPECT_LT(found(edges_of(dark, 1.0)), 0.5);
+  EXPECT_GT(found(edges_of(dark, g.gain)), 0.95);
 }
 
 // A projection with one arm part outlined by the given segments.

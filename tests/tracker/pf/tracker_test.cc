@@ -304,6 +304,54 @@ TEST(Track, SharpFramesAreProcessedAtTheReferenceScale) {
   fs::remove_all(dir);
 }
 
+// Frames taken at a fraction of the exposure: the auto gain (features.gain)
+// brings them back to a normal level, reports it, and the track holds.
+TEST(Track, DarkFramesAreBrightenedForTheFeatures) {
+  const fs::path dir = TempDir("track_dark");
+  testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(), 8, false);
+  const PoseTable gt = ReadPoseCsv((dir / "seq" / "groundtruth.csv").string());
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(dir / "seq" / "frames")) {
+    const cv::Mat frame = cv::imread(e.path().string());
+    ASSERT_FALSE(frame.empty());
+    cv::Mat dark;
+    frame.convertTo(dark, -1, 0.2);
+    ASSERT_TRUE(cv::imwrite(e.path().string(), dark));
+  }
+  const auto mean_error_deg = [&](const TrackSummary& s) {
+    double err = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      err += (s.estimate.poses[k] - gt.poses[k]).cwiseAbs().mean();
+    }
+    return err / 8 / kDeg;
+  };
+  TrackRunOptions o;
+  o.config.filter.particles = 150;
+  o.threads = 2;
+  o.quiet = true;
+  TrackSetup setup = SequenceSetup(dir / "seq");
+  const TrackSummary s = Track(&setup, o);
+  ASSERT_EQ(s.estimate.poses.size(), 8u);
+  ASSERT_GE(s.grey_p99, 0);
+  EXPECT_LT(s.grey_p99, o.config.features.auto_gain_below);
+  EXPECT_DOUBLE_EQ(
+      s.gain,
+      std::min(kMaxGain, o.config.features.auto_gain_level / s.grey_p99));
+  const nlohmann::json j = RunJson(s, o, "seq");
+  EXPECT_EQ(j["processing"]["gain"], s.gain);
+  EXPECT_EQ(j["processing"]["grey_p99"], s.grey_p99);
+  EXPECT_LT(mean_error_deg(s), 4.0);
+  // With the gain fixed at 1 the frames are used as they are.
+  o.config.features.gain = 1.0;
+  TrackSetup plain_setup = SequenceSetup(dir / "seq");
+  const TrackSummary plain = Track(&plain_setup, o);
+  EXPECT_EQ(plain.gain, 1.0);
+  EXPECT_EQ(plain.grey_p99, -1);
+  // Measured: 0.76 deg with the gain (x6.9), 6.21 without.
+  EXPECT_GT(mean_error_deg(plain), 2.0 * mean_error_deg(s));
+  fs::remove_all(dir);
+}
+
 class TrackCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -1286,6 +1334,21 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   std::ofstream(dir / "auto.yaml") << "features: {scale: auto}\n";
   EXPECT_EQ(LoadTrackerConfig((dir / "auto.yaml").string()).features.scale,
             0.0);
+  std::ofstream(dir / "gain.yaml") << "features: {gain: 2.5}\n";
+  EXPECT_EQ(LoadTrackerConfig((dir / "gain.yaml").string()).features.gain, 2.5);
+  std::ofstream(dir / "auto_gain.yaml") << "features: {gain: auto}\n";
+  EXPECT_EQ(LoadTrackerConfig((dir / "auto_gain.yaml").string()).features.gain,
+            0.0);
+  for (const char* bad : {"9", "0", "bright"}) {
+    std::ofstream(dir / "bad_gain.yaml") << "features: {gain: " << bad << "}\n";
+    try {
+      LoadTrackerConfig((dir / "bad_gain.yaml").string());
+      FAIL() << bad;
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find("gain"), std::string::npos)
+          << err.what();
+    }
+  }
   for (const char* bad : {"3", "0", "big"}) {
     std::ofstream(dir / "bad_scale.yaml")
         << "features: {scale: " << bad << "}\n";
