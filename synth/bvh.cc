@@ -291,8 +291,9 @@ RetargetedClip RetargetClip(const BvhClip& clip, const BvhMotion& motion,
         find(m.elbow, arm + "elbow", m.line),
         find(m.wrist, arm + "wrist", m.line)};
   }
-  const int root =
-      motion.root.empty() ? 0 : find(motion.root, "root", motion.root_line);
+  const int root = motion.root.empty()
+                       ? BodyRootJoint(clip, joints[0][0], joints[1][0])
+                       : find(motion.root, "root", motion.root_line);
 
   RetargetedClip out;
   out.report.clip_duration_s = clip.duration_s();

@@ -3,7 +3,8 @@
 // Retargeting uses only joint positions, so it does not depend on the BVH's
 // rest pose, rotation orders or bone lengths:
 //   1. body frame per frame from the skeleton: x from the right to the left
-//      shoulder, y from the root joint (hips) towards the shoulders'
+//      shoulder, y from the root joint (the pelvis, BodyRootJoint in
+//      bvh_mapping.h, unless the scene names one) towards the shoulders'
 //      midpoint, made orthogonal to x, z = x cross y (forward);
 //   2. upper-arm direction d_u = elbow - shoulder and forearm direction
 //      d_f = wrist - elbow, both in that body frame;

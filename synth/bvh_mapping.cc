@@ -321,15 +321,37 @@ std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
                std::to_string(upper) + ", forearm " + std::to_string(fore));
     }
   }
+  const int root = BodyRootJoint(clip, right[0], left[0]);
   const Eigen::Vector3d x = p[left[0]] - p[right[0]];
-  Eigen::Vector3d up = 0.5 * (p[left[0]] + p[right[0]]) - p[0];
+  Eigen::Vector3d up = 0.5 * (p[left[0]] + p[right[0]]) - p[root];
   up -= up.dot(x) / x.squaredNorm() * x;
   if (!(up.norm() > same)) {
     Fail(clip, where,
-         "the root " + Quoted(names[0]) +
+         "the root " + Quoted(names[root]) +
              " lies on the line through the shoulders in the rest pose");
   }
   return mapping;
+}
+
+int BodyRootJoint(const BvhClip& clip, int right_shoulder, int left_shoulder) {
+  const std::vector<int>& parents = clip.parents();
+  const int n = static_cast<int>(parents.size());
+  // The shoulders' lowest common ancestor (the chest, or the root itself).
+  int common = right_shoulder;
+  while (common >= 0 && !IsAncestorOrSelf(parents, common, left_shoulder)) {
+    common = parents[common];
+  }
+  if (common < 0) return 0;
+  std::vector<int> below;  // from the BVH root up to common's parent
+  for (int j = parents[common]; j >= 0; j = parents[j]) below.push_back(j);
+  for (auto it = below.rbegin(); it != below.rend(); ++it) {
+    int children = 0;
+    for (int c = 0; c < n; ++c) {
+      if (parents[c] == *it && !clip.IsEndSite(c)) ++children;
+    }
+    if (children >= 2) return *it;
+  }
+  return 0;
 }
 
 std::string MappingYaml(const std::array<ArmMapping, 2>& arms,

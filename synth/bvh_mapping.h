@@ -55,6 +55,15 @@ bool IsTwistName(std::string_view name);
 std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
                                            const std::string& where);
 
+// The joint the body frame's up axis starts from when the scene names no
+// root: going from the BVH root towards the shoulders' lowest common
+// ancestor (excluded), the first joint with two or more children that are
+// not End Sites: the pelvis, where the legs branch off, so that a static
+// top joint ("Reference", a world origin the actor stands away from) is
+// passed over. The BVH root (0) when no such joint branches (a skeleton
+// without legs).
+int BodyRootJoint(const BvhClip& clip, int right_shoulder, int left_shoulder);
+
 // The mapping as a scene writes it, names quoted where YAML needs it:
 // {right: {shoulder: RightArm, elbow: RightForeArm, wrist: RightHand},
 //  left: {...}, root: Hips}.

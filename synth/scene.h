@@ -131,11 +131,11 @@ struct BvhMotion {
   std::string file;  // absolute path
   // No `mapping` (or `mapping: auto`) in the scene: the arms' joints are
   // detected from the clip's hierarchy and names (bvh_mapping.h) and `arms`
-  // is unused; `root` stays empty (the BVH root).
+  // is unused; `root` stays empty (BodyRootJoint, bvh_mapping.h).
   bool auto_mapping = false;
   int mapping_line = 0;            // of `mapping` (or `motion`), for messages
   std::array<ArmMapping, 2> arms;  // indexed by Side
-  std::string root;  // joint below the shoulders ("" = the BVH root)
+  std::string root;  // joint below the shoulders ("": BodyRootJoint)
   int root_line = 0;
   double start_s = 0.0;
   double end_s = -1.0;  // < 0: to the end of the clip

@@ -535,6 +535,90 @@ TEST(AutoMapping, SpacedNamesKeepTheirSpaces) {
   EXPECT_EQ(clip.joint_names()[0], "Bip01");
 }
 
+// A static top joint at the world origin ("Reference", as some exporters
+// write) with the actor standing away from it: the body frame starts from
+// the pelvis, where the legs branch off, and not from that joint, which
+// would tilt the frame's up axis towards the origin.
+TEST(AutoMapping, StaticReferenceRootAboveTheHipsIsPassedOver) {
+  const std::vector<Pose> poses = KnownPoses();
+  const std::string inner = MakeBvh(kCmuAsfDerived, poses);
+  // Re-root: ROOT Hips becomes JOINT Hips under ROOT Reference, and every
+  // frame gains Reference's six channels (all zero) in front. The hips move
+  // 20 units to the side and 15 forward (the shoulders are 4 apart).
+  std::istringstream in(inner);
+  std::ostringstream out;
+  std::string line;
+  bool motion = false;
+  int frame_lines = 0;
+  while (std::getline(in, line)) {
+    if (line == "HIERARCHY") {
+      out << line << "\nROOT Reference\n{\n  OFFSET 0 0 0\n  CHANNELS 6 "
+          << "Xposition Yposition Zposition Zrotation Yrotation Xrotation\n";
+      continue;
+    }
+    if (line.rfind("ROOT ", 0) == 0) {
+      out << "JOINT " << line.substr(5) << "\n";
+      continue;
+    }
+    if (line == "MOTION") {
+      out << "}\n" << line << "\n";
+      motion = true;
+      continue;
+    }
+    if (motion && line.rfind("0 30 0 ", 0) == 0) {
+      out << "0 0 0 0 0 0 20 30 15 " << line.substr(7) << "\n";
+      ++frame_lines;
+      continue;
+    }
+    out << line << "\n";
+  }
+  ASSERT_EQ(frame_lines, static_cast<int>(poses.size()));
+  const std::string file = WriteFile("reference.bvh", out.str());
+  const BvhClip clip = BvhClip::Load(file);
+  ASSERT_EQ(clip.joint_names()[0], "Reference");
+  const std::optional<int> hips = clip.FindJoint("Hips");
+  ASSERT_TRUE(hips);
+  const std::optional<int> rs = clip.FindJoint("RightShoulder");
+  const std::optional<int> ls = clip.FindJoint("LeftShoulder");
+  ASSERT_TRUE(rs && ls);
+  EXPECT_EQ(BodyRootJoint(clip, *rs, *ls), *hips);
+  const RetargetedClip r =
+      RetargetClip(clip, AutoMotion(file), Model(), Pose::Zero(), 20.0,
+                   static_cast<int>(poses.size()), "scene.yaml");
+  EXPECT_EQ(r.report.root, "Hips");
+  ASSERT_EQ(r.poses.size(), poses.size());
+  for (std::size_t f = 0; f < poses.size(); ++f) {
+    for (int d = 0; d < kNumDofs; ++d) {
+      EXPECT_NEAR(r.poses[f][d] / kDeg, poses[f][d] / kDeg, 0.5)
+          << "frame " << f << " " << kDofNames[d];
+    }
+  }
+  // Naming the static joint as the root tilts the body frame by about
+  // 35 deg (the hips 25 units from the origin, the shoulders 36 up), and
+  // the angles with it.
+  BvhMotion given = AutoMotion(file);
+  given.root = "Reference";
+  const RetargetedClip tilted =
+      RetargetClip(clip, given, Model(), Pose::Zero(), 20.0,
+                   static_cast<int>(poses.size()), "scene.yaml");
+  double worst = 0.0;
+  for (std::size_t f = 0; f < poses.size(); ++f) {
+    worst = std::max(worst, (tilted.poses[f] - poses[f]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(worst / kDeg, 10.0);
+  // A skeleton whose root has the spine as its only child (no legs): the
+  // BVH root.
+  Skeleton legless = kCmuAsfDerived;
+  legless.hip = "";
+  legless.knee = "";
+  const BvhClip no_legs =
+      BvhClip::Load(WriteFile("no_legs.bvh", MakeBvh(legless, poses)));
+  const std::array<ArmMapping, 2> m = DetectArmMapping(no_legs, "s.yaml");
+  EXPECT_EQ(BodyRootJoint(no_legs, *no_legs.FindJoint(m[0].shoulder),
+                          *no_legs.FindJoint(m[1].shoulder)),
+            0);
+}
+
 TEST(AutoMapping, LoggedMappingReadsBackAsTheSameExplicitMapping) {
   for (const Skeleton& k : {kMaxBiped, kMixamo, kCmuAsfDerived}) {
     const std::string bvh = WriteFile("clip.bvh", MakeBvh(k, KnownPoses()));
