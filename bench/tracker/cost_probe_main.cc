@@ -31,13 +31,23 @@ int main(int argc, char** argv) {
   const SequenceInfo info = ReadSequenceInfo(seq);
   const PoseTable gt = ReadPoseCsv(seq + "/groundtruth.csv");
   const PoseTable est = ReadPoseCsv(out + "/estimate.csv");
+  // Frames are measured as qmocap-track measures them: at the processing
+  // size and gain.
+  ProcessingView view = MakeProcessingView(config.features, info.camera);
+  const cv::Mat frame0 = cv::imread(FramePath(seq, 0).string());
+  view.gain = ChooseGain(config.features, frame0).gain;
+  cv::Mat processed;
+  const auto read = [&](int k) -> const cv::Mat& {
+    view.Prepare(cv::imread(FramePath(seq, k).string()), &processed);
+    return processed;
+  };
   FeatureExtractor fx(config.features);
   ImageFeatures f;
-  fx.Compute(cv::imread(FramePath(seq, 0).string()), &f, nullptr);
-  Likelihood lik(info.model, info.camera, config.likelihood, 1);
+  fx.Compute(read(0), &f, nullptr);
+  Likelihood lik(info.model, view.camera, config.likelihood, 1);
   const Kinematics kin = ForwardKinematics(info.model, gt.poses[0]);
   for (Side s : kSides) {
-    const cv::Rect r = HandRectFromPose(info.model, kin, info.camera, s);
+    const cv::Rect r = HandRectFromPose(info.model, kin, view.camera, s);
     if (r.area() > 0)
       lik.SetReference(s, HistogramOfRect(f.bins, f.colour_bins, r));
   }
@@ -45,8 +55,8 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--config") break;
     const int k = std::atoi(argv[i]);
     fx.Reset();
-    fx.Compute(cv::imread(FramePath(seq, k - 1).string()), &f, nullptr);
-    fx.Compute(cv::imread(FramePath(seq, k).string()), &f, nullptr);
+    fx.Compute(read(k - 1), &f, nullptr);
+    fx.Compute(read(k), &f, nullptr);
     lik.SetFrame(&f, info.model.rest_pose);
     for (int which = 0; which < 2; ++which) {
       const Pose& x = which == 0 ? gt.poses[k] : est.poses[k];
