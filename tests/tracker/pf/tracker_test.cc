@@ -151,6 +151,16 @@ TrackSetup SequenceSetup(const fs::path& seq) {
   return setup;
 }
 
+// The mean over the frames of `a` of the mean absolute DOF difference to
+// `b`, in degrees.
+double MeanAbsDiffDeg(const PoseTable& a, const PoseTable& b) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < a.poses.size(); ++k) {
+    sum += (a.poses[k] - b.poses[k]).cwiseAbs().mean();
+  }
+  return sum / static_cast<double>(a.poses.size()) / kDeg;
+}
+
 TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
   const fs::path dir = TempDir("track");
   testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(320, 240),
@@ -169,12 +179,10 @@ TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
     results[r] = s.estimate;
   }
   const PoseTable gt = ReadPoseCsv((dir / "seq" / "groundtruth.csv").string());
-  double err = 0.0;
   for (int k = 0; k < 12; ++k) {
     EXPECT_EQ(results[0].poses[k], results[1].poses[k]) << "frame " << k;
-    err += (results[0].poses[k] - gt.poses[k]).cwiseAbs().mean();
   }
-  EXPECT_LT(err / 12 / kDeg, 8.0);
+  EXPECT_LT(MeanAbsDiffDeg(results[0], gt), 8.0);
   fs::remove_all(dir);
 }
 
@@ -295,11 +303,7 @@ TEST(Track, SharpFramesAreProcessedAtTheReferenceScale) {
     }
     const nlohmann::json j = RunJson(s, o, "seq");
     EXPECT_EQ(j["processing"]["width"], s.processing_width);
-    double err = 0.0;
-    for (int k = 0; k < 8; ++k) {
-      err += (s.estimate.poses[k] - gt.poses[k]).cwiseAbs().mean();
-    }
-    EXPECT_LT(err / 8 / kDeg, 8.0) << "scale " << scale;
+    EXPECT_LT(MeanAbsDiffDeg(s.estimate, gt), 8.0) << "scale " << scale;
   }
   fs::remove_all(dir);
 }
@@ -319,11 +323,7 @@ TEST(Track, DarkFramesAreBrightenedForTheFeatures) {
     ASSERT_TRUE(cv::imwrite(e.path().string(), dark));
   }
   const auto mean_error_deg = [&](const TrackSummary& s) {
-    double err = 0.0;
-    for (int k = 0; k < 8; ++k) {
-      err += (s.estimate.poses[k] - gt.poses[k]).cwiseAbs().mean();
-    }
-    return err / 8 / kDeg;
+    return MeanAbsDiffDeg(s.estimate, gt);
   };
   TrackRunOptions o;
   o.config.filter.particles = 150;
@@ -986,12 +986,8 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
   ASSERT_EQ(a.poses.size(), b.poses.size());
   // The cameras differ by rounding, which the filter's resampling can
   // amplify, so the tracks agree closely rather than bit for bit.
-  double diff = 0.0;
-  for (std::size_t k = 0; k < a.poses.size(); ++k) {
-    diff += (a.poses[k] - b.poses[k]).cwiseAbs().mean();
-  }
   // Measured: 0.26 deg on average.
-  EXPECT_LT(diff / a.poses.size(), 1.0 * kDeg);
+  EXPECT_LT(MeanAbsDiffDeg(a, b), 1.0);
   run = nlohmann::json::parse(ReadText(out_given / "run.json"));
   EXPECT_EQ(run["camera"]["pose_source"], "camera file");
   EXPECT_FALSE(run["camera"].contains("joints_rms_px"));
