@@ -1,8 +1,12 @@
-// cost_probe SEQ_DIR OUT_DIR FRAME...: the measurement terms (eq. 16) of the
-// ground-truth pose and of the estimate at the given frames, for tuning.
+// cost_probe SEQ_DIR OUT_DIR FRAME... [--config F] [--dump DIR]: the
+// measurement terms (eq. 16) of the ground-truth pose and of the estimate at
+// the given frames, for tuning. With --dump, DIR/probe_FRAME.png shows the
+// frame's edges (grey: static, white: moving) with the visible outline of
+// the truth (green) and of the estimate (red), at the processing size.
 #include <cstdio>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "tracker/model/kinematics.h"
@@ -24,9 +28,11 @@ int main(int argc, char** argv) {
   }
   const std::string seq = argv[1], out = argv[2];
   TrackerConfig config = TrackerConfig::Defaults();
+  std::string dump;
   for (int i = 3; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--config")
       config = LoadTrackerConfig(argv[i + 1]);
+    if (std::string(argv[i]) == "--dump") dump = argv[i + 1];
   }
   const SequenceInfo info = ReadSequenceInfo(seq);
   const PoseTable gt = ReadPoseCsv(seq + "/groundtruth.csv");
@@ -52,15 +58,32 @@ int main(int argc, char** argv) {
       lik.SetReference(s, HistogramOfRect(f.bins, f.colour_bins, r));
   }
   for (int i = 3; i < argc; ++i) {
-    if (std::string(argv[i]) == "--config") break;
+    if (std::string(argv[i]) == "--config" ||
+        std::string(argv[i]) == "--dump") {
+      break;
+    }
     const int k = std::atoi(argv[i]);
     fx.Reset();
     fx.Compute(read(k - 1), &f, nullptr);
     fx.Compute(read(k), &f, nullptr);
     lik.SetFrame(&f, info.model.rest_pose);
+    cv::Mat image;
+    if (!dump.empty()) {
+      cv::Mat grey = f.edges / 2;
+      if (!f.moving.empty()) grey.setTo(255, f.moving);
+      cv::cvtColor(grey, image, cv::COLOR_GRAY2BGR);
+    }
     for (int which = 0; which < 2; ++which) {
       const Pose& x = which == 0 ? gt.poses[k] : est.poses[k];
       const CostTerms t = lik.Terms(x, 0);
+      if (!dump.empty()) {
+        const cv::Scalar colour =
+            which == 0 ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255);
+        for (const ContourSegment& s : lik.Project(x).visible) {
+          cv::line(image, cv::Point2d(s.a.x(), s.a.y()),
+                   cv::Point2d(s.b.x(), s.b.y()), colour, 1, cv::LINE_AA);
+        }
+      }
       CollisionKind kind;
       InCollision(info.model, ForwardKinematics(info.model, x),
                   config.likelihood.collision, &kind);
@@ -98,6 +121,23 @@ int main(int argc, char** argv) {
           t.edge_detail.mean_dt_px, t.edge_detail.visible_px,
           t.edge_detail.missing_px, t.colour, t.prior, t.collision,
           static_cast<int>(kind));
+    }
+    if (!dump.empty()) {
+      cv::imwrite(dump + "/probe_" + std::to_string(k) + ".png", image);
+      // The model's neighbourhood, three times enlarged.
+      cv::Rect box;
+      for (const ContourSegment& s : lik.Project(gt.poses[k]).visible) {
+        const cv::Rect r(cv::Point(s.a.x(), s.a.y()),
+                         cv::Point(s.b.x(), s.b.y()));
+        box = box.area() > 0 ? (box | r) : r;
+      }
+      box = cv::Rect(box.x - 20, box.y - 20, box.width + 40, box.height + 40) &
+            cv::Rect(0, 0, image.cols, image.rows);
+      if (box.area() > 0) {
+        cv::Mat zoom;
+        cv::resize(image(box), zoom, cv::Size(), 3, 3, cv::INTER_NEAREST);
+        cv::imwrite(dump + "/probe_" + std::to_string(k) + "_zoom.png", zoom);
+      }
     }
   }
   return 0;
