@@ -64,6 +64,7 @@ prior:                    # eq. (14)
   dof_weight: {default: 1.0}   # per-DOF factor on k_s; DOF names override
   lambda2: 0.0            # eq. (16); 0 as in the paper's experiments
   extension_k: 20.0       # beyond-paper: k_ext min(0, shoulder_flex)^2 per arm (0 = off)
+  extension_from_init: true   # the charge starts where frame 0 holds an arm back, if it does
   target: rest            # rest (model rest_pose) | last (last estimate)
 
 collision:                # eq. (15)

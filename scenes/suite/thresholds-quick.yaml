@@ -7,16 +7,18 @@
 # raised to make a failing run pass. Measured 2026-12-25 with seeds 1, 2 and 3
 # (the seed spread shows how far a change that only reshuffles random numbers
 # moves each figure), last after fixed-lag smoothing of the estimate
-# (filter.smoothing_lag 4) became the default. Each bound is the smaller (for
-# PCK3D the larger) of its earlier value and the margin rule below applied to
-# these figures, so no bound rose:
+# (filter.smoothing_lag 4) became the default; mocap_cmu_131 again after
+# prior.extension_from_init (it is the only suite scene whose initial pose
+# holds an arm behind the body; the others give the same output bit for
+# bit). Each bound is the smaller (for PCK3D the larger) of its earlier
+# value and the margin rule below applied to these figures, so no bound rose:
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
 #   arms_crossing           7.17/ 7.24/ 6.43       62.6/  67.7/  58.2     0.450        0.083
 #   distractor              1.89/ 1.91/ 1.97       15.0/  14.0/  16.0     0.950        0.000
 #   fast_blur              15.76/19.82/18.60      189.3/ 218.7/ 217.9     0.311        0.883
 #   low_light_noise         1.61/ 1.70/ 1.59       13.0/  14.5/  12.9     0.992        0.000
-#   mocap_cmu_131          12.50/15.42/14.05      170.4/ 194.0/ 182.3     0.044        0.933
+#   mocap_cmu_131          14.73/14.60/14.63      194.7/ 186.4/ 184.0     0.075        0.933
 #   one_arm_clutter         1.79/ 1.45/ 1.73       12.5/  11.6/  15.4     0.989        0.000
 #   one_arm_plain           1.22/ 1.14/ 1.12       10.8/  13.0/   9.3     0.994        0.000
 #   reach_out_of_plane      2.66/ 3.11/ 3.83       16.5/  20.7/  20.6     0.861        0.000
@@ -41,7 +43,7 @@ per_scene:
   low_light_noise:
     {mae_deg: {max: 2.2}, mpjpe_mm: {max: 19}, pck3d: {min: 0.89}, lost_fraction: {max: 0.10}}
   mocap_cmu_131:
-    {mae_deg: {max: 18.9}, mpjpe_mm: {max: 237}, lost_fraction: {max: 0.99}}
+    {mae_deg: {max: 18.4}, mpjpe_mm: {max: 237}, lost_fraction: {max: 0.99}}
   one_arm_clutter:
     {mae_deg: {max: 2.3}, mpjpe_mm: {max: 20}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}
   one_arm_plain:

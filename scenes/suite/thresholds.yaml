@@ -7,16 +7,18 @@
 # raised to make a failing run pass. Measured 2026-12-25 with seeds 1, 2 and 3
 # (the seed spread shows how far a change that only reshuffles random numbers
 # moves each figure), last after fixed-lag smoothing of the estimate
-# (filter.smoothing_lag 4) became the default. Each bound is the smaller (for
-# PCK3D the larger) of its earlier value and the margin rule below applied to
-# these figures, so no bound rose:
+# (filter.smoothing_lag 4) became the default; mocap_cmu_131 again after
+# prior.extension_from_init (it is the only suite scene whose initial pose
+# holds an arm behind the body; the others give the same output bit for
+# bit). Each bound is the smaller (for PCK3D the larger) of its earlier
+# value and the margin rule below applied to these figures, so no bound rose:
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
 #   arms_crossing           6.47/ 6.37/ 5.94       58.3/  55.3/  54.2     0.502        0.061
 #   distractor              2.43/ 2.92/ 2.67       19.6/  24.6/  24.1     0.882        0.028
 #   fast_blur              21.02/23.59/23.22      232.3/ 248.6/ 260.0     0.298        0.953
 #   low_light_noise         3.14/ 2.61/ 2.51       17.6/  16.8/  16.3     0.974        0.000
-#   mocap_cmu_131          14.05/14.56/15.00      186.7/ 190.0/ 189.1     0.090        0.947
+#   mocap_cmu_131          15.17/14.52/14.16      194.2/ 190.2/ 184.5     0.091        0.920
 #   one_arm_clutter         1.99/ 1.96/ 1.97       16.6/  15.4/  17.2     0.942        0.000
 #   one_arm_plain           1.62/ 2.07/ 1.68       13.5/  17.8/  14.3     0.951        0.000
 #   reach_out_of_plane      2.31/ 2.42/ 2.94       14.6/  15.0/  15.5     0.943        0.000

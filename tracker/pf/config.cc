@@ -194,6 +194,8 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     ReadDofMap(m, "dof_weight", 1.0, &l.prior.dof_weight);
     l.lambda2 = m.Double("lambda2", l.lambda2);
     l.prior.extension_k = m.Double("extension_k", l.prior.extension_k);
+    l.prior.extension_from_init =
+        m.Bool("extension_from_init", l.prior.extension_from_init);
     const std::string target = m.String("target", "rest");
     if (target == "rest") {
       l.prior.to_last_estimate = false;
@@ -289,6 +291,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"dof_weight", DofMapJson(l.prior.dof_weight, 1.0)},
         {"lambda2", l.lambda2},
         {"extension_k", l.prior.extension_k},
+        {"extension_from_init", l.prior.extension_from_init},
         {"target", l.prior.to_last_estimate ? "last" : "rest"}}},
       {"collision",
        {{"lambda3", l.lambda3},

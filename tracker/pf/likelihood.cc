@@ -106,7 +106,9 @@ CostTerms Likelihood::Evaluate(const Pose& pose, int worker, bool detail) {
     }
     const bool flex_free = !model_.fixed[FirstDof(s)];
     const double extension =
-        flex_free ? ExtensionCost(pose, s, options_.prior.extension_k) : 0.0;
+        flex_free ? ExtensionCost(pose, s, options_.prior.extension_k,
+                                  extension_allowance_[a])
+                  : 0.0;
     t.edges += edges;
     t.colour += colour;
     t.prior += prior;

@@ -70,6 +70,11 @@ class Likelihood : public ParticleCost {
   // Reference histograms for the hands; a side without one has no colour
   // term.
   void SetReference(Side side, const ColourHistogram& reference);
+  // Where the extension prior of `side` starts (radians behind the coronal
+  // plane, >= 0; ExtensionCost).
+  void SetExtensionAllowance(Side side, double allowance) {
+    extension_allowance_[static_cast<int>(side)] = allowance;
+  }
   bool HasReference(Side side) const {
     return reference_[static_cast<int>(side)].has_value();
   }
@@ -106,6 +111,7 @@ class Likelihood : public ParticleCost {
   std::array<bool, kNumParts> static_parts_{};
   std::array<bool, kNumDofs> arm_dof_mask_[2];
   std::array<bool, 2> arm_free_{};
+  std::array<double, 2> extension_allowance_{};
 };
 
 }  // namespace qmocap::pf

@@ -90,7 +90,14 @@ double StabilisationCost(const Pose& pose, const Pose& x_def,
   return k_s * sum;
 }
 
-double ExtensionCost(const Pose& pose, Side side, double extension_k) {
+double ExtensionAngle(const Pose& pose, Side side) {
+  const double flex = pose[FirstDof(side)];
+  const double abd = pose[FirstDof(side) + 1];
+  return std::cos(abd) >= 0.0 ? -flex : flex;
+}
+
+double ExtensionCost(const Pose& pose, Side side, double extension_k,
+                     double allowance) {
   const double flex = pose[FirstDof(side)];
   const double abd = pose[FirstDof(side) + 1];
   // Flexion moves the elbow forward (flex > 0) or back as long as the arm is
@@ -100,7 +107,7 @@ double ExtensionCost(const Pose& pose, Side side, double extension_k) {
   // |cos abd| = kFadeFrom (abd 60 or 120 deg) to zero there.
   constexpr double kFadeFrom = 0.5;
   const double c = std::cos(abd);
-  const double back = c >= 0.0 ? -flex : flex;
+  const double back = (c >= 0.0 ? -flex : flex) - allowance;
   if (!(back > 0.0)) return 0.0;
   const double fade = std::min(1.0, std::abs(c) / kFadeFrom);
   return extension_k * fade * fade * back * back;

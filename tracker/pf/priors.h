@@ -37,6 +37,9 @@ struct StabilisationOptions {
   // arm. From a camera in front, an arm swung forward by t and one swung back
   // by t project almost alike; people gesture in front of the body. 0 = off.
   double extension_k = 20.0;
+  // The charge starts where the initial pose holds the upper arm, when that
+  // is behind the coronal plane, instead of at the plane itself.
+  bool extension_from_init = true;
   void Check(const std::string& source = "tracker config") const;
 };
 
@@ -51,7 +54,14 @@ double StabilisationCost(
 // flex > 0 above it), times min(1, |cos abd| / 0.5)^2, which fades it out
 // between abd = 60 deg and 90 deg (and 120 deg), where flexion turns the upper
 // arm about its own axis and the image cannot tell it from rotation.
-double ExtensionCost(const Pose& pose, Side side, double extension_k);
+// `allowance` (radians, >= 0) moves the onset: only the part of the
+// extension beyond it is charged.
+double ExtensionCost(const Pose& pose, Side side, double extension_k,
+                     double allowance = 0.0);
+
+// How far the upper arm of `side` points behind the coronal plane, in the
+// sense of ExtensionCost (radians; <= 0 in front of it).
+double ExtensionAngle(const Pose& pose, Side side);
 
 struct CollisionOptions {
   // Interpenetration tolerated before f_c = 1 (metres): the model's shapes

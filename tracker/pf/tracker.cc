@@ -7,6 +7,7 @@
 #include <deque>
 #include <functional>
 #include <future>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/model/error.h"
@@ -179,6 +180,11 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       const std::optional<ColourHistogram>& ref =
           refs[i] ? refs[i] : refs[1 - i];
       if (ref && ref->count > 0) likelihood.SetReference(s, *ref);
+      if (config.likelihood.prior.extension_from_init) {
+        summary.extension_allowance[i] =
+            std::max(0.0, ExtensionAngle(setup->initial, s));
+        likelihood.SetExtensionAllowance(s, summary.extension_allowance[i]);
+      }
     }
     stat.ms = MsSince(t0);
     stat.ess = filter.size();
@@ -401,6 +407,9 @@ nlohmann::json RunJson(const TrackSummary& summary,
         {"scale", summary.processing_scale},
         {"gain", summary.gain},
         {"grey_p99", summary.grey_p99}}},
+      {"extension_allowance_deg",
+       {{"right", summary.extension_allowance[0] * 180.0 / std::numbers::pi},
+        {"left", summary.extension_allowance[1] * 180.0 / std::numbers::pi}}},
       {"overlay", summary.overlay_target},
       {"timing",
        {{"features_ms", summary.features_ms * per},

@@ -116,6 +116,9 @@ struct TrackSummary {
   // percentile of frame 0's grey levels it was chosen on (-1: fixed gain).
   double gain = 1.0;
   int grey_p99 = -1;
+  // Per arm (indexed by Side): where the extension prior starts, radians
+  // behind the coronal plane (prior.extension_from_init; 0: at the plane).
+  std::array<double, 2> extension_allowance{};
   std::string overlay_target;
 };
 

@@ -607,6 +607,42 @@ TEST(ExtensionPrior, ChargesTheUpperArmHeldBehindTheBody) {
   }
 }
 
+// With an allowance (the initial pose's extension) only what lies beyond it
+// is charged; ExtensionAngle is the angle the charge is taken on.
+TEST(ExtensionPrior, AllowanceMovesTheOnset) {
+  const double k = 20.0;
+  const double allowance = 10 * kDeg;
+  for (Side s : kSides) {
+    const int flex = FirstDof(s), abd = FirstDof(s) + 1;
+    Pose x = Pose::Zero();
+    x[abd] = 20 * kDeg;
+    x[flex] = -10 * kDeg;
+    EXPECT_NEAR(ExtensionAngle(x, s), 10 * kDeg, 1e-15);
+    EXPECT_EQ(ExtensionCost(x, s, k, allowance), 0.0);
+    EXPECT_GT(ExtensionCost(x, s, k), 0.0);
+    x[flex] = -5 * kDeg;
+    EXPECT_EQ(ExtensionCost(x, s, k, allowance), 0.0);
+    x[flex] = -30 * kDeg;
+    EXPECT_NEAR(ExtensionCost(x, s, k, allowance),
+                k * (20 * kDeg) * (20 * kDeg), 1e-12);
+    // Forward of the plane the angle is negative and nothing is charged.
+    x[flex] = 25 * kDeg;
+    EXPECT_NEAR(ExtensionAngle(x, s), -25 * kDeg, 1e-15);
+    EXPECT_EQ(ExtensionCost(x, s, k, allowance), 0.0);
+    // Above the shoulder the sense flips, for the angle as for the charge.
+    x[abd] = 150 * kDeg;
+    x[flex] = 30 * kDeg;
+    EXPECT_NEAR(ExtensionAngle(x, s), 30 * kDeg, 1e-15);
+    EXPECT_NEAR(ExtensionCost(x, s, k, allowance),
+                k * (20 * kDeg) * (20 * kDeg), 1e-12);
+    // The fade applies to what is charged.
+    x[abd] = std::acos(0.25);
+    x[flex] = -30 * kDeg;
+    EXPECT_NEAR(ExtensionCost(x, s, k, allowance),
+                0.25 * k * (20 * kDeg) * (20 * kDeg), 1e-12);
+  }
+}
+
 TEST(Collision, RestPoseIsFree) {
   const Model model;
   EXPECT_FALSE(InCollision(model, ForwardKinematics(model, Pose::Zero()), {}));

@@ -352,6 +352,58 @@ TEST(Track, DarkFramesAreBrightenedForTheFeatures) {
   fs::remove_all(dir);
 }
 
+// An arm that starts held behind the body (the right one here, 20 deg back)
+// moves the extension prior's onset there (prior.extension_from_init); an arm
+// that starts in front keeps it at the coronal plane.
+TEST(Track, ExtensionPriorStartsAtTheInitialPose) {
+  const fs::path dir = TempDir("track_extension");
+  const auto motion = [](int frame) {
+    Pose x = testing::TestMotion(frame);
+    x[Index(Dof::kRShoulderFlex)] = -20 * kDeg + 0.01 * frame;
+    x[Index(Dof::kRShoulderAbd)] = 15 * kDeg;
+    return x;
+  };
+  testing::WriteTestSequence(dir / "seq", Model{}, Camera::Default(), 4, false,
+                             motion);
+  TrackRunOptions o;
+  o.config.filter.particles = 100;
+  o.threads = 2;
+  o.quiet = true;
+  TrackSetup setup = SequenceSetup(dir / "seq");
+  const TrackSummary s = Track(&setup, o);
+  EXPECT_NEAR(s.extension_allowance[0], 20 * kDeg, 1e-12);
+  EXPECT_EQ(s.extension_allowance[1], 0.0);
+  const nlohmann::json j = RunJson(s, o, "seq");
+  EXPECT_NEAR(j["extension_allowance_deg"]["right"].get<double>(), 20.0, 1e-9);
+  EXPECT_EQ(j["extension_allowance_deg"]["left"].get<double>(), 0.0);
+  EXPECT_EQ(j["config"]["prior"]["extension_from_init"], true);
+  // The charge the likelihood puts on the arm starts there.
+  const Model model;
+  Likelihood lik(model, Camera::Default(), o.config.likelihood, 1);
+  const cv::Mat frame = cv::imread(FramePath(dir / "seq", 0).string());
+  FeatureExtractor fx(o.config.features);
+  ImageFeatures f;
+  fx.Compute(frame, &f, nullptr);
+  lik.SetFrame(&f, model.rest_pose);
+  Pose x = motion(0);
+  x[Index(Dof::kRShoulderFlex)] = -30 * kDeg;
+  EXPECT_GT(lik.Terms(x, 0).extension, 0.0);
+  lik.SetExtensionAllowance(Side::kRight, s.extension_allowance[0]);
+  EXPECT_NEAR(lik.Terms(x, 0).extension,
+              ExtensionCost(x, Side::kRight,
+                            o.config.likelihood.prior.extension_k, 20 * kDeg),
+              1e-12);
+  x[Index(Dof::kRShoulderFlex)] = -15 * kDeg;
+  EXPECT_EQ(lik.Terms(x, 0).extension, 0.0);
+  // Switched off, the onset stays at the plane.
+  o.config.likelihood.prior.extension_from_init = false;
+  TrackSetup off_setup = SequenceSetup(dir / "seq");
+  const TrackSummary off = Track(&off_setup, o);
+  EXPECT_EQ(off.extension_allowance[0], 0.0);
+  EXPECT_EQ(off.extension_allowance[1], 0.0);
+  fs::remove_all(dir);
+}
+
 class TrackCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -1355,6 +1407,19 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
       EXPECT_NE(std::string(err.what()).find("scale"), std::string::npos)
           << err.what();
     }
+  }
+  std::ofstream(dir / "from_init.yaml") << "prior: {extension_from_init: no}\n";
+  EXPECT_FALSE(LoadTrackerConfig((dir / "from_init.yaml").string())
+                   .likelihood.prior.extension_from_init);
+  std::ofstream(dir / "bad_from_init.yaml")
+      << "prior: {extension_from_init: sometimes}\n";
+  try {
+    LoadTrackerConfig((dir / "bad_from_init.yaml").string());
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("extension_from_init"),
+              std::string::npos)
+        << err.what();
   }
   std::ofstream(dir / "bad_weight.yaml")
       << "prior: {dof_weight: {r_elbow_flex: -1}}\n";
