@@ -5,9 +5,11 @@
 // the truth (green) and of the estimate (red), at the processing size.
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <vector>
 
 #include "tracker/model/kinematics.h"
 #include "tracker/model/pose_csv.h"
@@ -63,6 +65,14 @@ int main(int argc, char** argv) {
       break;
     }
     const int k = std::atoi(argv[i]);
+    if (k < 1 || k >= static_cast<int>(gt.poses.size()) ||
+        k >= static_cast<int>(est.poses.size())) {
+      std::fprintf(stderr,
+                   "cost_probe: frame %s: must be in [1, %zu) (the motion term "
+                   "needs the frame before)\n",
+                   argv[i], std::min(gt.poses.size(), est.poses.size()));
+      return 2;
+    }
     fx.Reset();
     fx.Compute(read(k - 1), &f, nullptr);
     fx.Compute(read(k), &f, nullptr);
@@ -82,6 +92,20 @@ int main(int argc, char** argv) {
         for (const ContourSegment& s : lik.Project(x).visible) {
           cv::line(image, cv::Point2d(s.a.x(), s.a.y()),
                    cv::Point2d(s.b.x(), s.b.y()), colour, 1, cv::LINE_AA);
+        }
+        // The hands' colour grid points.
+        const Kinematics kx = ForwardKinematics(info.model, x);
+        for (Side side : kSides) {
+          std::vector<Eigen::Vector2d> uv(config.likelihood.colour.grid_along *
+                                          config.likelihood.colour.grid_across);
+          std::unique_ptr<bool[]> in(new bool[uv.size()]);
+          const int n = HandGrid(info.model, kx, view.camera, side,
+                                 config.likelihood.colour, uv.data(), in.get());
+          for (int g = 0; g < n; ++g) {
+            if (in[g]) {
+              cv::circle(image, cv::Point2d(uv[g].x(), uv[g].y()), 0, colour);
+            }
+          }
         }
       }
       CollisionKind kind;

@@ -53,6 +53,7 @@ edges:                    # eqs. (12) and (13)
 colour:                   # section IV-B
   enabled: true
   bins: 4                 # N_b
+  soft_bins: false        # beyond-paper: each value shared between its two nearest bins
   k_bh: 1.0
   lambda1: 1.0            # eq. (16)
   grid_along: 6

@@ -63,14 +63,34 @@ void ColourCostOptions::Check(const std::string& source) const {
   }
 }
 
-ColourHistogram HistogramOfRect(const cv::Mat& bins, int nbins, cv::Rect rect) {
+namespace {
+
+// One pixel's channel value (soft) or bin into a channel's histogram.
+void AddToHistogram(unsigned char value, int nbins, bool soft,
+                    std::array<double, kMaxColourBins>* h) {
+  if (!soft) {
+    (*h)[value] += 1.0;
+    return;
+  }
+  int lower;
+  double upper;
+  SoftBin(value, nbins, &lower, &upper);
+  (*h)[lower] += 1.0 - upper;
+  if (upper > 0.0) (*h)[lower + 1] += upper;
+}
+
+}  // namespace
+
+ColourHistogram HistogramOfRect(const cv::Mat& bins, int nbins, cv::Rect rect,
+                                bool soft) {
   ColourHistogram hist;
   hist.bins = nbins;
   rect &= cv::Rect(0, 0, bins.cols, bins.rows);
   for (int y = rect.y; y < rect.y + rect.height; ++y) {
     const unsigned char* row = bins.ptr<unsigned char>(y);
     for (int x = rect.x; x < rect.x + rect.width; ++x) {
-      for (int c = 0; c < 3; ++c) hist.h[c][row[3 * x + c]] += 1.0;
+      for (int c = 0; c < 3; ++c)
+        AddToHistogram(row[3 * x + c], nbins, soft, &hist.h[c]);
     }
     hist.count += rect.width;
   }
@@ -131,7 +151,7 @@ int HandGrid(const Model& model, const Kinematics& kin, const Camera& camera,
 double ColourCost(const Model& model, const Kinematics& kin,
                   const Camera& camera, const cv::Mat& bins, int nbins,
                   Side side, const ColourHistogram& reference,
-                  const ColourCostOptions& options) {
+                  const ColourCostOptions& options, bool soft) {
   std::array<Eigen::Vector2d, kMaxGrid * kMaxGrid> uv;
   std::array<bool, kMaxGrid * kMaxGrid> in_image;
   const int n =
@@ -144,7 +164,7 @@ double ColourCost(const Model& model, const Kinematics& kin,
     const int x = std::clamp(RoundHalfAway(uv[i].x()), 0, bins.cols - 1);
     const int y = std::clamp(RoundHalfAway(uv[i].y()), 0, bins.rows - 1);
     const unsigned char* px = bins.ptr<unsigned char>(y) + 3 * x;
-    for (int c = 0; c < 3; ++c) hist.h[c][px[c]] += 1.0;
+    for (int c = 0; c < 3; ++c) AddToHistogram(px[c], nbins, soft, &hist.h[c]);
     ++inside;
   }
   double d = 3.0;

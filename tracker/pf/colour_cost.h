@@ -42,7 +42,31 @@ struct ColourCostOptions {
 
 // Histogram of the bin image `bins` (CV_8UC3, see ImageFeatures) over `rect`
 // (clipped to the image).
-ColourHistogram HistogramOfRect(const cv::Mat& bins, int nbins, cv::Rect rect);
+// With `soft`, `bins` holds channel values and each is shared between its two
+// nearest bins (SoftBin).
+ColourHistogram HistogramOfRect(const cv::Mat& bins, int nbins, cv::Rect rect,
+                                bool soft = false);
+
+// The soft binning of channel value v into n bins of width 256 / n: weight
+// 1 - *upper to bin *lower and *upper to bin *lower + 1, linear in the
+// distance from the bins' centres; values beyond the first or last centre go
+// wholly to that bin (*upper = 0).
+inline void SoftBin(unsigned v, int n, int* lower, double* upper) {
+  const double pos = (v + 0.5) * n / 256.0 - 0.5;
+  if (!(pos > 0.0)) {
+    *lower = 0;
+    *upper = 0.0;
+    return;
+  }
+  const int b = static_cast<int>(pos);
+  if (b >= n - 1) {
+    *lower = n - 1;
+    *upper = 0.0;
+    return;
+  }
+  *lower = b;
+  *upper = pos - b;
+}
 
 // sqrt(1 - rho) per channel, summed over the three channels (not scaled).
 double BhattacharyyaSum(const ColourHistogram& a, const ColourHistogram& b);
@@ -59,7 +83,7 @@ int HandGrid(const Model& model, const Kinematics& kin, const Camera& camera,
 double ColourCost(const Model& model, const Kinematics& kin,
                   const Camera& camera, const cv::Mat& bins, int nbins,
                   Side side, const ColourHistogram& reference,
-                  const ColourCostOptions& options);
+                  const ColourCostOptions& options, bool soft = false);
 
 // The reference rectangle used when the hand's image region is not given (on
 // synthetic sequences): a square on the projected centre of the hand, sized to

@@ -179,6 +179,7 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     LikelihoodOptions& l = c.likelihood;
     l.use_colour = m.Bool("enabled", l.use_colour);
     c.features.colour_bins = m.Int("bins", c.features.colour_bins);
+    c.features.colour_soft = m.Bool("soft_bins", c.features.colour_soft);
     l.colour.k_bh = m.Double("k_bh", l.colour.k_bh);
     l.lambda1 = m.Double("lambda1", l.lambda1);
     l.colour.grid_along = m.Int("grid_along", l.colour.grid_along);
@@ -281,6 +282,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
       {"colour",
        {{"enabled", l.use_colour},
         {"bins", f.colour_bins},
+        {"soft_bins", f.colour_soft},
         {"k_bh", l.colour.k_bh},
         {"lambda1", l.lambda1},
         {"grid_along", l.colour.grid_along},

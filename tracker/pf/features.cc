@@ -334,6 +334,7 @@ void FeatureExtractor::ComputeEdges(const cv::Mat& bgr, ImageFeatures* out,
   out->width = w;
   out->height = h;
   out->colour_bins = options_.colour_bins;
+  out->colour_soft = options_.colour_soft;
   out->dt_truncate_px = options_.dt_truncate_px;
   const bool parallel = pool != nullptr && pool->size() >= 2;
 
@@ -352,6 +353,8 @@ void FeatureExtractor::ComputeEdges(const cv::Mat& bgr, ImageFeatures* out,
       cv::Sobel(out->grey, dx_, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
       cv::Sobel(out->grey, dy_, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
       cv::Canny(dx_, dy_, out->edges, options_.canny_low, options_.canny_high);
+    } else if (options_.colour_soft) {
+      bgr.copyTo(out->bins);
     } else {
       // Bin v * N_b / 256 of every byte.
       out->bins.create(bgr.size(), CV_8UC3);

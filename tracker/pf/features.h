@@ -49,6 +49,11 @@ struct FeatureOptions {
   // Eq. (13): K_of.
   double k_of = 0.5;
   int colour_bins = 4;  // N_b per channel, 2..64
+  // Soft binning: every channel value is shared between its two nearest
+  // bins in proportion to its distance from their centres, so that a small
+  // change of shade moves a histogram a little instead of a whole bin.
+  // `bins` then holds the channel values themselves (beyond-paper).
+  bool colour_soft = false;
   // Also give, for every pixel, the gradient orientation of its nearest edge
   // pixel (for the oriented contour matching of edge_cost.h; beyond-paper).
   bool orientation = true;
@@ -138,9 +143,12 @@ struct ImageFeatures {
   // orientation is not kept - the motion filter already rejects static
   // clutter and it saves carrying orientation through a second DT).
   cv::Mat orientation;
-  cv::Mat bins;  // CV_8UC3, colour bin per channel (BGR order)
+  // CV_8UC3, colour bin per channel (BGR order); with colour_soft, the
+  // channel values (the frame itself).
+  cv::Mat bins;
   bool has_motion = false;
   int colour_bins = 8;
+  bool colour_soft = false;
   float dt_truncate_px = 20.0f;
 };
 

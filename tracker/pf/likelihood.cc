@@ -97,7 +97,7 @@ CostTerms Likelihood::Evaluate(const Pose& pose, int worker, bool detail) {
     if (options_.use_colour && options_.lambda1 > 0.0 && reference_[a]) {
       colour = ColourCost(model_, w.kin, camera_, features_->bins,
                           features_->colour_bins, s, *reference_[a],
-                          options_.colour);
+                          options_.colour, features_->colour_soft);
     }
     double prior = 0.0;
     if (options_.lambda2 > 0.0) {

@@ -168,8 +168,8 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     for (Side s : kSides) {
       const int i = static_cast<int>(s);
       if (rects[i]) {
-        refs[i] =
-            HistogramOfRect(features.bins, features.colour_bins, *rects[i]);
+        refs[i] = HistogramOfRect(features.bins, features.colour_bins,
+                                  *rects[i], features.colour_soft);
         summary.reference_rect[i] = setup->hand_rect[i]
                                         ? *setup->hand_rect[i]
                                         : view.ToInput(*rects[i]);

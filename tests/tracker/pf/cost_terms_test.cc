@@ -169,6 +169,14 @@ TEST(Features, ColourBinsAndParallelStagesAgree) {
   EXPECT_EQ(fa.bins.at<cv::Vec3b>(60, 80), cv::Vec3b(3, 3, 3));  // 220 / 64
   EXPECT_EQ(fa.bins.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));
   EXPECT_EQ(cv::norm(fa.dt, fb.dt, cv::NORM_INF), 0.0);
+  EXPECT_FALSE(fa.colour_soft);
+  // Soft bins keep the channel values: the frame itself.
+  o.colour_soft = true;
+  FeatureExtractor soft(o);
+  ImageFeatures fs;
+  soft.Compute(Square(60), &fs, &pool);
+  EXPECT_TRUE(fs.colour_soft);
+  EXPECT_EQ(cv::norm(fs.bins, Square(60), cv::NORM_INF), 0.0);
 }
 
 TEST(FeatureOptions, CheckNamesTheField) {
@@ -493,11 +501,17 @@ TEST(Colour, BhattacharyyaOfIdenticalAndDisjointHistograms) {
   EXPECT_NEAR(BhattacharyyaSum(a, b), 3.0, 1e-9);
 }
 
+// The right arm raised sideways, its hand well inside a 160 x 120 image.
+Pose RightArmOut() {
+  Pose x = Pose::Zero();
+  x[Index(Dof::kRShoulderAbd)] = 80 * kDeg;
+  return x;
+}
+
 TEST(Colour, HandOnSkinCostsLessThanHandOnBackground) {
   const Model model;
   const Camera camera = Camera::Default(160, 120);
-  Pose x = Pose::Zero();
-  x[Index(Dof::kRShoulderAbd)] = 80 * kDeg;
+  const Pose x = RightArmOut();
   const Kinematics kin = ForwardKinematics(model, x);
   ColourCostOptions o;
   // Paint the hand's grid points in "skin" bin 3, the rest bin 0.
@@ -525,6 +539,81 @@ TEST(Colour, HandOnSkinCostsLessThanHandOnBackground) {
   const cv::Rect r = HandRectFromPose(model, kin, camera, Side::kRight);
   EXPECT_GT(r.area(), 0);
   EXPECT_GT(HistogramOfRect(bins, 8, r).h[0][3], 0.5);
+}
+
+// Soft binning: a value at a bin's centre goes wholly to it, one half-way
+// between two centres half to each, and the weights are linear in between.
+TEST(Colour, SoftBinSharesBetweenTheTwoNearestCentres) {
+  for (int n : {2, 4, 8, 64}) {
+    const double width = 256.0 / n;
+    for (unsigned v = 0; v < 256; ++v) {
+      int lower;
+      double upper;
+      SoftBin(v, n, &lower, &upper);
+      ASSERT_GE(lower, 0);
+      ASSERT_LT(lower, n);
+      ASSERT_GE(upper, 0.0);
+      ASSERT_LT(upper, 1.0);
+      if (upper > 0.0) ASSERT_LT(lower + 1, n);
+      // The weighted mean of the two centres is the value itself, inside the
+      // outermost centres.
+      const double centre = (lower + 0.5) * width;
+      const double x = v + 0.5;
+      if (x > 0.5 * width && x < 256.0 - 0.5 * width) {
+        EXPECT_NEAR(centre + upper * width, x, 1e-9) << n << " " << v;
+      } else {
+        EXPECT_EQ(upper, 0.0) << n << " " << v;
+      }
+    }
+  }
+  int lower;
+  double upper;
+  // Four bins: centres at 32, 96, 160 and 224 (pixel value + 0.5).
+  SoftBin(31, 4, &lower, &upper);  // below the first centre
+  EXPECT_EQ(lower, 0);
+  EXPECT_EQ(upper, 0.0);
+  SoftBin(127, 4, &lower, &upper);  // 127.5: just short of half-way to 160
+  EXPECT_EQ(lower, 1);
+  EXPECT_DOUBLE_EQ(upper, 31.5 / 64.0);
+  SoftBin(128, 4, &lower, &upper);
+  EXPECT_EQ(lower, 1);
+  EXPECT_DOUBLE_EQ(upper, 32.5 / 64.0);
+  SoftBin(250, 4, &lower, &upper);  // beyond the last centre
+  EXPECT_EQ(lower, 3);
+  EXPECT_EQ(upper, 0.0);
+}
+
+// With soft bins the cost moves a little for a small change of shade, where
+// hard bins jump when the shade crosses a bin boundary.
+TEST(Colour, SoftBinsChangeSmoothlyWithTheShade) {
+  const Model model;
+  const Camera camera = Camera::Default(160, 120);
+  const Kinematics kin = ForwardKinematics(model, RightArmOut());
+  const ColourCostOptions o;
+  const int n = 4;
+  // A uniform image of one shade: its channel values (soft) or bins.
+  const auto uniform = [&](int rows, int cols, int shade, bool soft) {
+    const int v[3] = {shade, shade / 2, shade / 3};
+    const auto code = [&](int c) { return soft ? v[c] : (v[c] * n) >> 8; };
+    return cv::Mat(rows, cols, CV_8UC3, cv::Scalar(code(0), code(1), code(2)));
+  };
+  const auto cost = [&](int ref_shade, int shade, bool soft) {
+    const cv::Mat bins = uniform(120, 160, shade, soft);
+    const cv::Mat ref_bins = uniform(4, 4, ref_shade, soft);
+    const ColourHistogram ref =
+        HistogramOfRect(ref_bins, n, {0, 0, 4, 4}, soft);
+    return ColourCost(model, kin, camera, bins, n, Side::kRight, ref, o, soft);
+  };
+  // Hard bins: 127 and 128 fall into bins 1 and 2, a full mismatch in red.
+  EXPECT_NEAR(cost(127, 127, false), 0.0, 1e-9);
+  EXPECT_GT(cost(127, 128, false), 0.99);
+  // Soft: the same two shades barely differ; the cost grows with the change.
+  EXPECT_NEAR(cost(127, 127, true), 0.0, 1e-9);
+  EXPECT_LT(cost(127, 128, true), 0.1);
+  EXPECT_LT(cost(127, 128, true), cost(127, 140, true));
+  EXPECT_LT(cost(127, 140, true), cost(127, 180, true));
+  // Far apart, soft bins still tell the colours apart fully.
+  EXPECT_GT(cost(40, 220, true), 2.0);
 }
 
 TEST(Stabilisation, QuadraticInTheFreeDofs) {
