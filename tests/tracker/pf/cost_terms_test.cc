@@ -554,7 +554,9 @@ TEST(Colour, SoftBinSharesBetweenTheTwoNearestCentres) {
       ASSERT_LT(lower, n);
       ASSERT_GE(upper, 0.0);
       ASSERT_LT(upper, 1.0);
-      if (upper > 0.0) ASSERT_LT(lower + 1, n);
+      if (upper > 0.0) {
+        ASSERT_LT(lower + 1, n);
+      }
       // The weighted mean of the two centres is the value itself, inside the
       // outermost centres.
       const double centre = (lower + 0.5) * width;
