@@ -188,6 +188,7 @@ Metrics ComputeMetrics(const Model& model, const Camera& camera,
       }
       ForwardKinematics(model, fe.gt, &gt_kin);
       ForwardKinematics(model, fe.est, &est_kin);
+      bool wrists_in_image = true;
       for (int j = 0; j < kNumScoredJoints; ++j) {
         const int side = static_cast<int>(ScoredJointSide(j));
         const int k = ScoredJointKinematicsIndex(j);
@@ -221,8 +222,11 @@ Metrics ComputeMetrics(const Model& model, const Camera& camera,
             if (e_px) all_px.push_back(fe.joint_px[j]);
           }
           if (k == 2 && mm > options.lost_wrist_mm) fe.lost = true;
+          if (k == 2 && !(g_px && e_px && hit_2d)) wrists_in_image = false;
         }
       }
+      fe.lost_in_depth = fe.lost && wrists_in_image;
+      m.depth_lost_frames += fe.lost_in_depth ? 1 : 0;
     } else {
       fe.lost = true;
     }
@@ -297,6 +301,9 @@ const std::vector<MetricSpec>& GlobalMetricSpecs() {
        "frames"},
       {"lost_fraction", "fraction", "lost_frames / frame count"},
       {"longest_lost_run", "frames", "longest run of consecutive lost frames"},
+      {"depth_lost_frames", "frames",
+       "lost frames whose tracked wrists are all within pck_2d_px in the "
+       "image (the arm fits the image at the wrong depth)"},
       {"missing_frames", "frames",
        "ground-truth frames without an estimate row"},
       {"skipped_frames", "frames",
@@ -346,6 +353,7 @@ double GlobalMetric(const Metrics& m, std::string_view name) {
   if (name == "lost_frames") return m.lost_frames;
   if (name == "lost_fraction") return m.lost_fraction;
   if (name == "longest_lost_run") return m.longest_lost_run;
+  if (name == "depth_lost_frames") return m.depth_lost_frames;
   if (name == "missing_frames") return m.missing_frames;
   if (name == "skipped_frames") return m.skipped_frames;
   if (name == "fps") return m.fps.value_or(kNaN);

@@ -93,6 +93,9 @@ struct FrameErrors {
   int frame = 0;
   bool present = false;  // the estimate has this frame
   bool lost = false;
+  // Lost, but every tracked wrist within pck_2d_px of the truth in the image:
+  // the image is fitted and the depth is wrong.
+  bool lost_in_depth = false;
   Pose gt = Pose::Zero();
   Pose est = Pose::Zero();                   // zero when absent
   std::array<double, kNumDofs> error_deg{};  // signed, wrapped; NaN when absent
@@ -123,7 +126,8 @@ struct Metrics {
 
   int lost_frames = 0;  // missing frames included
   double lost_fraction = 0.0;
-  int longest_lost_run = 0;  // consecutive lost frames
+  int longest_lost_run = 0;   // consecutive lost frames
+  int depth_lost_frames = 0;  // lost frames with FrameErrors::lost_in_depth
 
   std::optional<double> fps;
   std::optional<double> ms_per_frame;

@@ -141,10 +141,13 @@ json ReportJson(const Evaluation& e) {
   }
   j["per_joint"] = joints;
   json lost_frames = json::array();
+  json depth_lost_frames = json::array();
   for (const FrameErrors& f : m.frames) {
     if (f.lost) lost_frames.push_back(f.frame);
+    if (f.lost_in_depth) depth_lost_frames.push_back(f.frame);
   }
   j["lost_frame_list"] = lost_frames;
+  j["depth_lost_frame_list"] = depth_lost_frames;
   json checks = json::array();
   for (const ThresholdCheck& c : e.checks) {
     checks.push_back({{"name", c.Name()},
@@ -213,6 +216,12 @@ std::string ReportTable(const Evaluation& e) {
       << FormatValue(e.options.lost_wrist_mm) << " mm), longest run "
       << m.longest_lost_run << "; missing " << m.missing_frames << ", skipped "
       << m.skipped_frames << "\n";
+  if (m.lost_frames > 0) {
+    out << "  of them in depth only (wrists within "
+        << FormatValue(e.options.pck_2d_px)
+        << " px in the image): " << m.depth_lost_frames << " ("
+        << Fixed(100.0 * m.depth_lost_frames / m.lost_frames, 0) << " %)\n";
+  }
   out << SpeedLine(m) << "\n";
   if (!e.thresholds_file.empty()) {
     int failed = 0;

@@ -185,6 +185,8 @@ TEST_F(EvalCli, PartialEstimateIsScoredWithAllowPartial) {
   EXPECT_EQ(j["metrics"]["missing_frames"], 2);
   EXPECT_EQ(j["metrics"]["lost_frames"], 2);
   EXPECT_EQ(j["metrics"]["longest_lost_run"], 2);
+  // Missing frames are lost, but not in depth: there is nothing to fit.
+  EXPECT_EQ(j["metrics"]["depth_lost_frames"], 0);
 }
 
 TEST_F(EvalCli, MissingEstimateAndUnknownThresholdAreBadInput) {

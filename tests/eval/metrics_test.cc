@@ -124,6 +124,40 @@ TEST(ComputeMetrics, LostFramesAndLongestRun) {
   EXPECT_EQ(Score(gt, est, loose).lost_frames, 0);
 }
 
+// A lost frame whose wrists still sit on the true ones in the image is lost
+// in depth: the right arm swung back by as much as it is swung forward
+// projects almost alike from the front; swung sideways it does not.
+TEST(ComputeMetrics, LostInDepthKeepsTheWristsInTheImage) {
+  PoseTable gt;
+  for (int f = 0; f < 10; ++f) {
+    Pose x = Pose::Zero();
+    x[Index(Dof::kRShoulderFlex)] = 15 * kDeg;
+    gt.frames.push_back(f);
+    gt.poses.push_back(x);
+  }
+  PoseTable est = gt;
+  for (int f : {2, 3, 4}) est.poses[f][Index(Dof::kRShoulderFlex)] = -15 * kDeg;
+  for (int f : {6, 7}) est.poses[f][Index(Dof::kRShoulderAbd)] = 25 * kDeg;
+  const Metrics m = Score(gt, est);
+  EXPECT_EQ(m.lost_frames, 5);
+  EXPECT_EQ(m.depth_lost_frames, 3);
+  for (int f = 0; f < 10; ++f) {
+    const bool depth = f >= 2 && f <= 4;
+    EXPECT_EQ(m.frames[f].lost_in_depth, depth) << f;
+    if (depth) {
+      // What makes them so: more than 150 mm off, within 10 px.
+      EXPECT_GT(m.frames[f].joint_mm[kRWristJoint], 150.0);
+      EXPECT_LE(m.frames[f].joint_px[kRWristJoint], 10.0);
+    } else if (m.frames[f].lost) {
+      EXPECT_GT(m.frames[f].joint_px[kRWristJoint], 10.0);
+    }
+  }
+  // A tighter image tolerance turns them into plain losses.
+  EvalOptions strict;
+  strict.pck_2d_px = 1.0;
+  EXPECT_EQ(Score(gt, est, strict).depth_lost_frames, 0);
+}
+
 TEST(ComputeMetrics, PckThresholdsAreConfigurable) {
   const PoseTable gt = testing::SmoothMotion(20);
   // 10 deg at the elbow: wrist 45.3 mm, hand tip 76.7 mm off.
