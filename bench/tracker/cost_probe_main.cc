@@ -3,6 +3,7 @@
 // the given frames, for tuning. With --dump, DIR/probe_FRAME.png shows the
 // frame's edges (grey: static, white: moving) with the visible outline of
 // the truth (green) and of the estimate (red), at the processing size.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -57,7 +58,12 @@ int main(int argc, char** argv) {
   for (Side s : kSides) {
     const cv::Rect r = HandRectFromPose(info.model, kin, view.camera, s);
     if (r.area() > 0)
-      lik.SetReference(s, HistogramOfRect(f.bins, f.colour_bins, r));
+      lik.SetReference(
+          s, HistogramOfRect(f.bins, f.colour_bins, r, f.colour_soft));
+    if (config.likelihood.prior.extension_from_init) {
+      lik.SetExtensionAllowance(s,
+                                std::max(0.0, ExtensionAngle(gt.poses[0], s)));
+    }
   }
   for (int i = 3; i < argc; ++i) {
     if (std::string(argv[i]) == "--config" ||
@@ -76,7 +82,12 @@ int main(int argc, char** argv) {
     fx.Reset();
     fx.Compute(read(k - 1), &f, nullptr);
     fx.Compute(read(k), &f, nullptr);
-    lik.SetFrame(&f, info.model.rest_pose);
+    // x_def of eq. (14), as qmocap-track sets it.
+    using Target = StabilisationOptions::Target;
+    const Target target = config.likelihood.prior.target;
+    lik.SetFrame(&f, target == Target::kInitial ? gt.poses[0]
+                     : target == Target::kLast  ? est.poses[k - 1]
+                                                : info.model.rest_pose);
     cv::Mat image;
     if (!dump.empty()) {
       cv::Mat grey = f.edges / 2;

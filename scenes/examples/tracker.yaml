@@ -62,11 +62,11 @@ colour:                   # section IV-B
 
 prior:                    # eq. (14)
   k_s: 1.0
-  dof_weight: {default: 1.0}   # per-DOF factor on k_s; DOF names override
-  lambda2: 0.0            # eq. (16); 0 as in the paper's experiments
+  dof_weight: {default: 0.0, r_shoulder_rot: 1.0, l_shoulder_rot: 1.0}   # per-DOF factor on k_s
+  lambda2: 1.0            # eq. (16); the paper's experiments used 0 (off)
   extension_k: 20.0       # beyond-paper: k_ext min(0, shoulder_flex)^2 per arm (0 = off)
   extension_from_init: true   # the charge starts where frame 0 holds an arm back, if it does
-  target: rest            # rest (model rest_pose) | last (last estimate)
+  target: initial         # x_def: initial (frame 0's pose) | rest (model rest_pose) | last (last estimate)
 
 collision:                # eq. (15)
   lambda3: 5.0            # eq. (16)

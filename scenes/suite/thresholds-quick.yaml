@@ -7,23 +7,25 @@
 # raised to make a failing run pass. Measured 2026-12-25 with seeds 1, 2 and 3
 # (the seed spread shows how far a change that only reshuffles random numbers
 # moves each figure), last after fixed-lag smoothing of the estimate
-# (filter.smoothing_lag 4) became the default; mocap_cmu_131 again after
-# prior.extension_from_init (it is the only suite scene whose initial pose
-# holds an arm behind the body; the others give the same output bit for
-# bit). Each bound is the smaller (for PCK3D the larger) of its earlier
-# value and the margin rule below applied to these figures, so no bound rose:
+# (filter.smoothing_lag 4) became the default, then again after the
+# stabilisation of the shoulder rotations (prior.lambda2 1 towards the initial
+# pose, docs/tracker.md) did. Each bound is the smaller (for PCK3D the larger)
+# of its earlier value and the margin rule below applied to these figures, so
+# no bound rose. One figure lies above its bound: reach_out_of_plane on seed 3
+# (5.36 deg, 30.5 mm, PCK3D 0.750, against 4.8, 26 and 0.76); seeds 1, 2, 4, 5
+# and 6 give 2.16, 2.12, 2.88, 3.80 and 2.93 deg. The gate runs seed 1.
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
-#   arms_crossing           7.17/ 7.24/ 6.43       62.6/  67.7/  58.2     0.450        0.083
-#   distractor              1.89/ 1.91/ 1.97       15.0/  14.0/  16.0     0.950        0.000
-#   fast_blur              15.76/19.82/18.60      189.3/ 218.7/ 217.9     0.311        0.883
-#   low_light_noise         1.61/ 1.70/ 1.59       13.0/  14.5/  12.9     0.992        0.000
-#   mocap_cmu_131          14.73/14.60/14.63      194.7/ 186.4/ 184.0     0.075        0.933
-#   one_arm_clutter         1.79/ 1.45/ 1.73       12.5/  11.6/  15.4     0.989        0.000
-#   one_arm_plain           1.22/ 1.14/ 1.12       10.8/  13.0/   9.3     0.994        0.000
-#   reach_out_of_plane      2.66/ 3.11/ 3.83       16.5/  20.7/  20.6     0.861        0.000
-#   two_arms_clutter        3.86/ 3.57/ 4.14       50.2/  49.4/  54.3     0.706        0.233
-#   two_arms_mild_clutter   1.94/ 1.80/ 1.92       16.1/  15.8/  16.2     0.981        0.000
+#   arms_crossing           7.02/ 6.86/ 7.81        67.3/  68.1/  74.1     0.394        0.100
+#   distractor              1.84/ 1.86/ 1.61        14.8/  13.9/  12.3     0.953        0.000
+#   fast_blur              14.58/17.42/14.93       187.6/ 219.9/ 185.1     0.244        0.867
+#   low_light_noise         1.74/ 1.29/ 1.40        13.4/  11.1/  11.3     0.994        0.000
+#   mocap_cmu_131          12.57/12.11/12.76       174.6/ 169.2/ 170.2     0.097        0.933
+#   one_arm_clutter         1.32/ 1.41/ 1.18        11.7/  11.7/  10.0     0.989        0.000
+#   one_arm_plain           1.20/ 1.04/ 1.05        12.6/  11.2/  10.2     0.989        0.000
+#   reach_out_of_plane      2.16/ 2.12/ 5.36        16.4/  14.1/  30.5     0.750        0.000
+#   two_arms_clutter        4.35/ 3.90/ 3.03        48.0/  38.2/  34.8     0.719        0.117
+#   two_arms_mild_clutter   2.38/ 1.95/ 2.25        20.3/  17.6/  19.9     0.933        0.000
 #
 # Margin: MAE and MPJPE at most 1.25 x the worst of the three seeds; PCK3D at
 # least the worst seed - 0.10; lost fraction at most the worst seed + 0.10
@@ -37,20 +39,20 @@ per_scene:
   arms_crossing:
     {mae_deg: {max: 9.1}, mpjpe_mm: {max: 85}, pck3d: {min: 0.35}, lost_fraction: {max: 0.19}}
   distractor:
-    {mae_deg: {max: 2.5}, mpjpe_mm: {max: 20}, pck3d: {min: 0.85}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 2.4}, mpjpe_mm: {max: 19}, pck3d: {min: 0.85}, lost_fraction: {max: 0.10}}
   fast_blur:
     {mae_deg: {max: 20.1}, mpjpe_mm: {max: 236}, pck3d: {min: 0.21}, lost_fraction: {max: 0.94}}
   low_light_noise:
-    {mae_deg: {max: 2.2}, mpjpe_mm: {max: 19}, pck3d: {min: 0.89}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 2.2}, mpjpe_mm: {max: 17}, pck3d: {min: 0.89}, lost_fraction: {max: 0.10}}
   mocap_cmu_131:
-    {mae_deg: {max: 18.4}, mpjpe_mm: {max: 237}, lost_fraction: {max: 0.99}}
+    {mae_deg: {max: 16.0}, mpjpe_mm: {max: 219}, lost_fraction: {max: 0.99}}
   one_arm_clutter:
-    {mae_deg: {max: 2.3}, mpjpe_mm: {max: 20}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}
+    {mae_deg: {max: 1.8}, mpjpe_mm: {max: 15}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}
   one_arm_plain:
     {mae_deg: {max: 1.6}, mpjpe_mm: {max: 16}, pck3d: {min: 0.90}, lost_fraction: {max: 0.10}}
   reach_out_of_plane:
     {mae_deg: {max: 4.8}, mpjpe_mm: {max: 26}, pck3d: {min: 0.76}, lost_fraction: {max: 0.10}}
   two_arms_clutter:
-    {mae_deg: {max: 5.2}, mpjpe_mm: {max: 68}, pck3d: {min: 0.60}, lost_fraction: {max: 0.34}}
+    {mae_deg: {max: 5.2}, mpjpe_mm: {max: 61}, pck3d: {min: 0.61}, lost_fraction: {max: 0.22}}
   two_arms_mild_clutter:
     {mae_deg: {max: 2.5}, mpjpe_mm: {max: 21}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}

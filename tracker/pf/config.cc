@@ -9,6 +9,18 @@
 namespace qmocap::pf {
 namespace {
 
+const char* TargetName(StabilisationOptions::Target target) {
+  switch (target) {
+    case StabilisationOptions::Target::kLast:
+      return "last";
+    case StabilisationOptions::Target::kInitial:
+      return "initial";
+    case StabilisationOptions::Target::kRest:
+      break;
+  }
+  return "rest";
+}
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Per-DOF process noise, degrees: shoulders rotate less per frame than the
@@ -197,13 +209,17 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     l.prior.extension_k = m.Double("extension_k", l.prior.extension_k);
     l.prior.extension_from_init =
         m.Bool("extension_from_init", l.prior.extension_from_init);
-    const std::string target = m.String("target", "rest");
+    const std::string target = m.String("target", TargetName(l.prior.target));
+    using Target = StabilisationOptions::Target;
     if (target == "rest") {
-      l.prior.to_last_estimate = false;
+      l.prior.target = Target::kRest;
     } else if (target == "last") {
-      l.prior.to_last_estimate = true;
+      l.prior.target = Target::kLast;
+    } else if (target == "initial") {
+      l.prior.target = Target::kInitial;
     } else {
-      m.Fail("target", "must be 'rest' or 'last', got '" + target + "'");
+      m.Fail("target",
+             "must be 'rest', 'last' or 'initial', got '" + target + "'");
     }
     m.CheckNoUnknownKeys();
   }
@@ -294,7 +310,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"lambda2", l.lambda2},
         {"extension_k", l.prior.extension_k},
         {"extension_from_init", l.prior.extension_from_init},
-        {"target", l.prior.to_last_estimate ? "last" : "rest"}}},
+        {"target", TargetName(l.prior.target)}}},
       {"collision",
        {{"lambda3", l.lambda3},
         {"margin_m", l.collision.margin_m},

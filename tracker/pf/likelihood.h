@@ -36,7 +36,10 @@ struct LikelihoodOptions {
   ProjectionOptions projection;
   bool use_colour = true;
   double lambda1 = 1.0;  // colour weight
-  double lambda2 = 0.0;  // stabilisation weight (the paper left it out)
+  // Stabilisation weight: on by default, on the shoulder rotations towards
+  // the initial pose (StabilisationOptions); the paper's experiments left it
+  // out.
+  double lambda2 = 1.0;
   double lambda3 = 5.0;  // collision weight
   void Check(const std::string& source = "tracker config") const;
 };

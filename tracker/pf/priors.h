@@ -27,11 +27,24 @@ inline std::array<double, kNumDofs> UniformDofWeight(double w) {
   return a;
 }
 
+// 1 for the two shoulder rotations, 0 for the other DOFs: eq. (14) on the
+// DOFs the image tells least about.
+inline std::array<double, kNumDofs> RotationDofWeight() {
+  std::array<double, kNumDofs> a{};
+  a[Index(Dof::kRShoulderRot)] = 1.0;
+  a[Index(Dof::kLShoulderRot)] = 1.0;
+  return a;
+}
+
 struct StabilisationOptions {
-  double k_s = 1.0;               // eq. (14)
-  bool to_last_estimate = false;  // x_def: the last estimate, not rest_pose
-  // Per-DOF factors on k_s (eq. 14 with a diagonal weight); 1 = the paper's.
-  std::array<double, kNumDofs> dof_weight = UniformDofWeight(1.0);
+  double k_s = 1.0;  // eq. (14)
+  // x_def of eq. (14): the model's rest_pose, the last estimate or the
+  // initial pose.
+  enum class Target { kRest, kLast, kInitial };
+  Target target = Target::kInitial;
+  // Per-DOF factors on k_s (eq. 14 with a diagonal weight; all 1 is the
+  // paper's form). By default only the shoulder rotations are pulled.
+  std::array<double, kNumDofs> dof_weight = RotationDofWeight();
   // Beyond-paper: a weak prior against shoulder extension (the upper arm
   // swung behind the body's coronal plane), ExtensionCost below, per free
   // arm. From a camera in front, an arm swung forward by t and one swung back

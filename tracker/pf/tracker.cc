@@ -292,9 +292,11 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       }
       extractor.ComputeDistances(&features, &pool);
       stat.features_ms = MsSince(t0);
-      const Pose x_def = config.likelihood.prior.to_last_estimate
-                             ? filter.estimate()
-                             : model.rest_pose;
+      using Target = StabilisationOptions::Target;
+      const Target target = config.likelihood.prior.target;
+      const Pose x_def = target == Target::kLast      ? filter.estimate()
+                         : target == Target::kInitial ? setup->initial
+                                                      : model.rest_pose;
       likelihood.SetFrame(&features, x_def);
       step = filter.Step(k, &likelihood, true, &look_ahead);
     }

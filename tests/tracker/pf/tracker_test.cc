@@ -135,7 +135,10 @@ TEST(Likelihood, CollidingPoseIsPenalised) {
   x[Index(Dof::kRElbowFlex)] = 100 * kDeg;
   const CostTerms t = lik.Terms(x, 0);
   EXPECT_EQ(t.collision, 1.0);
-  EXPECT_NEAR(t.total, t.edges + 7.0, 1e-9);
+  // The default stabilisation (eq. 14) pulls the shoulder rotations alone
+  // towards x_def, here the rest pose: (90 deg)^2.
+  EXPECT_NEAR(t.prior, (90 * kDeg) * (90 * kDeg), 1e-12);
+  EXPECT_NEAR(t.total, t.edges + 7.0 + o.lambda2 * t.prior, 1e-9);
 }
 
 // Track's input for the synth sequence in `seq`, from frame 0 of its ground
@@ -347,7 +350,7 @@ TEST(Track, DarkFramesAreBrightenedForTheFeatures) {
   const TrackSummary plain = Track(&plain_setup, o);
   EXPECT_EQ(plain.gain, 1.0);
   EXPECT_EQ(plain.grey_p99, -1);
-  // Measured: 0.76 deg with the gain (x6.9), 6.21 without.
+  // Measured: 0.80 deg with the gain (x6.9), 6.21 without.
   EXPECT_GT(mean_error_deg(plain), 2.0 * mean_error_deg(s));
   fs::remove_all(dir);
 }
@@ -1038,7 +1041,7 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
   ASSERT_EQ(a.poses.size(), b.poses.size());
   // The cameras differ by rounding, which the filter's resampling can
   // amplify, so the tracks agree closely rather than bit for bit.
-  // Measured: 0.26 deg on average.
+  // Measured: 0.02 deg on average.
   EXPECT_LT(MeanAbsDiffDeg(a, b), 1.0);
   run = nlohmann::json::parse(ReadText(out_given / "run.json"));
   EXPECT_EQ(run["camera"]["pose_source"], "camera file");
@@ -1407,6 +1410,19 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
       EXPECT_NE(std::string(err.what()).find("scale"), std::string::npos)
           << err.what();
     }
+  }
+  EXPECT_EQ(d.likelihood.prior.target, StabilisationOptions::Target::kInitial);
+  std::ofstream(dir / "target.yaml") << "prior: {target: rest}\n";
+  EXPECT_EQ(
+      LoadTrackerConfig((dir / "target.yaml").string()).likelihood.prior.target,
+      StabilisationOptions::Target::kRest);
+  std::ofstream(dir / "bad_target.yaml") << "prior: {target: sideways}\n";
+  try {
+    LoadTrackerConfig((dir / "bad_target.yaml").string());
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("target"), std::string::npos)
+        << err.what();
   }
   std::ofstream(dir / "from_init.yaml") << "prior: {extension_from_init: no}\n";
   EXPECT_FALSE(LoadTrackerConfig((dir / "from_init.yaml").string())
