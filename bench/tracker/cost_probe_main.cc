@@ -83,11 +83,9 @@ int main(int argc, char** argv) {
     fx.Compute(read(k - 1), &f, nullptr);
     fx.Compute(read(k), &f, nullptr);
     // x_def of eq. (14), as qmocap-track sets it.
-    using Target = StabilisationOptions::Target;
-    const Target target = config.likelihood.prior.target;
-    lik.SetFrame(&f, target == Target::kInitial ? gt.poses[0]
-                     : target == Target::kLast  ? est.poses[k - 1]
-                                                : info.model.rest_pose);
+    lik.SetFrame(&f,
+                 StabilisationTarget(config.likelihood.prior, gt.poses[0],
+                                     info.model.rest_pose, est.poses[k - 1]));
     cv::Mat image;
     if (!dump.empty()) {
       cv::Mat grey = f.edges / 2;

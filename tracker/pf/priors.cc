@@ -90,24 +90,31 @@ double StabilisationCost(const Pose& pose, const Pose& x_def,
   return k_s * sum;
 }
 
+namespace {
+
+// Flexion moves the elbow forward (flex > 0) or back as long as the arm is
+// not raised sideways; above the shoulder (abd > 90 deg, cos abd < 0) the
+// sense flips.
+double BackAngle(double flex, double cos_abd) {
+  return cos_abd >= 0.0 ? -flex : flex;
+}
+
+}  // namespace
+
 double ExtensionAngle(const Pose& pose, Side side) {
-  const double flex = pose[FirstDof(side)];
-  const double abd = pose[FirstDof(side) + 1];
-  return std::cos(abd) >= 0.0 ? -flex : flex;
+  return BackAngle(pose[FirstDof(side)], std::cos(pose[FirstDof(side) + 1]));
 }
 
 double ExtensionCost(const Pose& pose, Side side, double extension_k,
                      double allowance) {
   const double flex = pose[FirstDof(side)];
   const double abd = pose[FirstDof(side) + 1];
-  // Flexion moves the elbow forward (flex > 0) or back as long as the arm is
-  // not raised sideways; above the shoulder (abd > 90 deg) the sense flips.
   // Near abd = 90 deg flexion only turns the upper arm about its own axis
   // (the elbow moves by |cos abd| per radian), so the charge fades out from
   // |cos abd| = kFadeFrom (abd 60 or 120 deg) to zero there.
   constexpr double kFadeFrom = 0.5;
   const double c = std::cos(abd);
-  const double back = (c >= 0.0 ? -flex : flex) - allowance;
+  const double back = BackAngle(flex, c) - allowance;
   if (!(back > 0.0)) return 0.0;
   const double fade = std::min(1.0, std::abs(c) / kFadeFrom);
   return extension_k * fade * fade * back * back;

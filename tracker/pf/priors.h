@@ -56,6 +56,16 @@ struct StabilisationOptions {
   void Check(const std::string& source = "tracker config") const;
 };
 
+// x_def of eq. (14) for `options.target`, from the candidates.
+inline const Pose& StabilisationTarget(const StabilisationOptions& options,
+                                       const Pose& initial, const Pose& rest,
+                                       const Pose& last_estimate) {
+  using Target = StabilisationOptions::Target;
+  return options.target == Target::kLast      ? last_estimate
+         : options.target == Target::kInitial ? initial
+                                              : rest;
+}
+
 // sum_d k_s w_d (x_def,d - x_d)^2 over the free DOFs (w_d = 1: eq. 14).
 double StabilisationCost(
     const Pose& pose, const Pose& x_def,

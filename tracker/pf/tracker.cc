@@ -292,12 +292,10 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       }
       extractor.ComputeDistances(&features, &pool);
       stat.features_ms = MsSince(t0);
-      using Target = StabilisationOptions::Target;
-      const Target target = config.likelihood.prior.target;
-      const Pose x_def = target == Target::kLast      ? filter.estimate()
-                         : target == Target::kInitial ? setup->initial
-                                                      : model.rest_pose;
-      likelihood.SetFrame(&features, x_def);
+      likelihood.SetFrame(
+          &features,
+          StabilisationTarget(config.likelihood.prior, setup->initial,
+                              model.rest_pose, filter.estimate()));
       step = filter.Step(k, &likelihood, true, &look_ahead);
     }
     stat.weighting_ms = step.weighting_ms;

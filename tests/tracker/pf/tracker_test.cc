@@ -1340,6 +1340,20 @@ TEST(Init, ShippedExamplesLoadAndTheirJointsPlaceTheCamera) {
   fs::remove_all(dir);
 }
 
+// Loading `text` as a tracker config fails with an error naming `field`.
+void ExpectConfigErrorNaming(const fs::path& dir, const std::string& text,
+                             const std::string& field) {
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << text;
+  try {
+    LoadTrackerConfig(file.string());
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find(field), std::string::npos)
+        << err.what();
+  }
+}
+
 TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   const std::string example =
       std::string(QMOCAP_SOURCE_DIR) + "/scenes/examples/tracker.yaml";
@@ -1348,14 +1362,7 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   // The example documents the defaults.
   EXPECT_EQ(ConfigToJson(c).dump(), ConfigToJson(d).dump());
   const fs::path dir = TempDir("config");
-  std::ofstream(dir / "typo.yaml") << "edges: {k_chh: 1}\n";
-  try {
-    LoadTrackerConfig((dir / "typo.yaml").string());
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("k_chh"), std::string::npos)
-        << e.what();
-  }
+  ExpectConfigErrorNaming(dir, "edges: {k_chh: 1}\n", "k_chh");
   std::ofstream(dir / "nan.yaml") << "filter: {ar_damping: .nan}\n";
   EXPECT_THROW(LoadTrackerConfig((dir / "nan.yaml").string()), InputError);
   std::ofstream(dir / "neg.yaml") << "particles: -1\n";
@@ -1391,62 +1398,26 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   EXPECT_EQ(LoadTrackerConfig((dir / "auto_gain.yaml").string()).features.gain,
             0.0);
   for (const char* bad : {"9", "0", "bright"}) {
-    std::ofstream(dir / "bad_gain.yaml") << "features: {gain: " << bad << "}\n";
-    try {
-      LoadTrackerConfig((dir / "bad_gain.yaml").string());
-      FAIL() << bad;
-    } catch (const InputError& err) {
-      EXPECT_NE(std::string(err.what()).find("gain"), std::string::npos)
-          << err.what();
-    }
+    ExpectConfigErrorNaming(dir, std::string("features: {gain: ") + bad + "}\n",
+                            "gain");
   }
   for (const char* bad : {"3", "0", "big"}) {
-    std::ofstream(dir / "bad_scale.yaml")
-        << "features: {scale: " << bad << "}\n";
-    try {
-      LoadTrackerConfig((dir / "bad_scale.yaml").string());
-      FAIL() << bad;
-    } catch (const InputError& err) {
-      EXPECT_NE(std::string(err.what()).find("scale"), std::string::npos)
-          << err.what();
-    }
+    ExpectConfigErrorNaming(
+        dir, std::string("features: {scale: ") + bad + "}\n", "scale");
   }
   EXPECT_EQ(d.likelihood.prior.target, StabilisationOptions::Target::kInitial);
   std::ofstream(dir / "target.yaml") << "prior: {target: rest}\n";
   EXPECT_EQ(
       LoadTrackerConfig((dir / "target.yaml").string()).likelihood.prior.target,
       StabilisationOptions::Target::kRest);
-  std::ofstream(dir / "bad_target.yaml") << "prior: {target: sideways}\n";
-  try {
-    LoadTrackerConfig((dir / "bad_target.yaml").string());
-    FAIL();
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("target"), std::string::npos)
-        << err.what();
-  }
+  ExpectConfigErrorNaming(dir, "prior: {target: sideways}\n", "target");
   std::ofstream(dir / "from_init.yaml") << "prior: {extension_from_init: no}\n";
   EXPECT_FALSE(LoadTrackerConfig((dir / "from_init.yaml").string())
                    .likelihood.prior.extension_from_init);
-  std::ofstream(dir / "bad_from_init.yaml")
-      << "prior: {extension_from_init: sometimes}\n";
-  try {
-    LoadTrackerConfig((dir / "bad_from_init.yaml").string());
-    FAIL();
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("extension_from_init"),
-              std::string::npos)
-        << err.what();
-  }
-  std::ofstream(dir / "bad_weight.yaml")
-      << "prior: {dof_weight: {r_elbow_flex: -1}}\n";
-  try {
-    LoadTrackerConfig((dir / "bad_weight.yaml").string());
-    FAIL();
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("prior.dof_weight.r_elbow_flex"),
-              std::string::npos)
-        << err.what();
-  }
+  ExpectConfigErrorNaming(dir, "prior: {extension_from_init: sometimes}\n",
+                          "extension_from_init");
+  ExpectConfigErrorNaming(dir, "prior: {dof_weight: {r_elbow_flex: -1}}\n",
+                          "prior.dof_weight.r_elbow_flex");
   fs::remove_all(dir);
 }
 
