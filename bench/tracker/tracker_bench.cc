@@ -8,9 +8,10 @@
 //   BM_ChamferDt/O/I     the DT of all edges of one frame, whole image, one
 //                        core; O: with orientation (the default); I: the
 //                        instruction set (0 baseline, 1 AVX2);
-//   BM_FilterStep/T      one filter step of 500 particles (prediction,
+//   BM_FilterStep/T/S    one filter step of 500 particles (prediction,
 //                        weighting on T threads, resampling), features
-//                        precomputed;
+//                        precomputed; S: with the local search (the
+//                        default, filter.search) or without it (0);
 //   BM_Frame/T           features + filter step: one whole frame in memory,
 //                        the next frame's edges computed during the weighting
 //                        as qmocap-track does.
@@ -165,7 +166,9 @@ void BM_FilterStep(benchmark::State& state) {
   Likelihood lik(f.model, f.camera, f.config.likelihood, threads);
   SetReferences(f, features, &lik);
   lik.SetFrame(&features, f.model.rest_pose);
-  ParticleFilter filter(f.model, f.config.filter, &pool);
+  ParticleFilterOptions options = f.config.filter;
+  if (state.range(1) == 0) options.search_rounds = 0;
+  ParticleFilter filter(f.model, options, &pool);
   filter.Initialise(testing::TestMotion(1));
   int k = 1;
   for (auto _ : state) {
@@ -173,8 +176,7 @@ void BM_FilterStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FilterStep)
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

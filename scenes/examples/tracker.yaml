@@ -23,6 +23,12 @@ filter:                   # section IV, eq. (11)
   anneal_noise: 0.5       # diffusion before layer l: process_noise * anneal_noise^l
   partitioned: true       # beyond-paper: resample each arm by its own cost terms
   smoothing_lag: 4        # beyond-paper: frame k's estimate from frame k+4's weights (0 = none, live)
+  search:                 # beyond-paper: local search from each arm's best particle after the weighting
+    rounds: 3             # rounds of candidates (0 = off)
+    candidates: 32        # poses per round, both arms moved in each
+    scale: 4.0            # their spread, times the process noise (halved after a round that finds nothing)
+    min_gain: 2.0         # an arm takes the search's pose only if it costs this much less than its best particle
+    share: 0.05           # the share of particles, ranked worst by that arm, that take it
 
 features:                 # sections IV-A and IV-C
   blur_sigma_px: 1.0

@@ -87,6 +87,9 @@ TrackerConfig TrackerConfig::Defaults() {
   for (int d = 0; d < kNumDofs; ++d) {
     c.filter.process_noise[d] = kNoiseDeg[d % kDofsPerArm] * kDeg;
   }
+  // The local search after each weighting (docs/tracker.md, "Local
+  // search"); the filter's own default is off.
+  c.filter.search_rounds = 3;
   return c;
 }
 
@@ -136,6 +139,17 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     c.filter.anneal_noise = m.Double("anneal_noise", c.filter.anneal_noise);
     c.filter.partitioned = m.Bool("partitioned", c.filter.partitioned);
     c.filter.smoothing_lag = m.Int("smoothing_lag", c.filter.smoothing_lag);
+    {
+      YamlMap search = m.Map("search");
+      c.filter.search_rounds = search.Int("rounds", c.filter.search_rounds);
+      c.filter.search_candidates =
+          search.Int("candidates", c.filter.search_candidates);
+      c.filter.search_scale = search.Double("scale", c.filter.search_scale);
+      c.filter.search_min_gain =
+          search.Double("min_gain", c.filter.search_min_gain);
+      c.filter.search_share = search.Double("share", c.filter.search_share);
+      search.CheckNoUnknownKeys();
+    }
     m.CheckNoUnknownKeys();
   }
   {
@@ -268,7 +282,13 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"anneal_rate", c.filter.anneal_rate},
         {"anneal_noise", c.filter.anneal_noise},
         {"partitioned", c.filter.partitioned},
-        {"smoothing_lag", c.filter.smoothing_lag}}},
+        {"smoothing_lag", c.filter.smoothing_lag},
+        {"search",
+         {{"rounds", c.filter.search_rounds},
+          {"candidates", c.filter.search_candidates},
+          {"scale", c.filter.search_scale},
+          {"min_gain", c.filter.search_min_gain},
+          {"share", c.filter.search_share}}}}},
       {"features",
        {{"blur_sigma_px", f.blur_sigma_px},
         {"canny_low", f.canny_low},

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,8 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 
 // Stream ids that are not particle indices.
 constexpr std::uint64_t kResampleStream = 0xffffffffULL;
+// Layer ids of the search's streams (beyond any annealing layer).
+constexpr std::uint64_t kSearchLayer = 1000;
 
 // Particles per chunk of the weighting: about 0.1 ms of work, so that the
 // workers end within that of each other.
@@ -72,6 +75,19 @@ void ParticleFilterOptions::Check(const std::string& source) const {
           source, "filter.flip_prior", "must be in (0, 1)");
   Require(std::isfinite(wide_noise_scale) && wide_noise_scale >= 0.0, source,
           "filter.wide_noise_scale", "must be finite and >= 0");
+  Require(search_rounds >= 0 && search_rounds <= 20, source,
+          "filter.search.rounds",
+          "must be in [0, 20], got " + std::to_string(search_rounds));
+  Require(search_candidates >= 1 && search_candidates <= 4096, source,
+          "filter.search.candidates",
+          "must be in [1, 4096], got " + std::to_string(search_candidates));
+  Require(std::isfinite(search_scale) && search_scale > 0.0, source,
+          "filter.search.scale", "must be finite and > 0");
+  Require(std::isfinite(search_min_gain) && search_min_gain >= 0.0, source,
+          "filter.search.min_gain", "must be finite and >= 0");
+  Require(
+      std::isfinite(search_share) && search_share > 0.0 && search_share <= 0.5,
+      source, "filter.search.share", "must be in (0, 0.5]");
   Require(layers >= 1 && layers <= 20, source, "filter.layers",
           "must be in [1, 20], got " + std::to_string(layers));
   Require(std::isfinite(anneal_rate) && anneal_rate > 0.0 && anneal_rate <= 1.0,
@@ -247,35 +263,158 @@ void ParticleFilter::Diffuse(int frame, int layer) {
   });
 }
 
+void ParticleFilter::EvaluateRange(ParticleCost* cost, const int* indices,
+                                   int count, int worker) {
+  std::array<double, 2> arm;
+  for (int k = 0; k < count; ++k) {
+    const int i = indices != nullptr ? indices[k] : k;
+    if (options_.partitioned) {
+      cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
+      arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
+      arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
+      cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
+    } else {
+      cost_[i] = cost->Cost(x_[i], worker) + proposal_cost_[0][i] +
+                 proposal_cost_[1][i];
+    }
+  }
+}
+
 void ParticleFilter::Evaluate(ParticleCost* cost,
                               const std::function<void()>* alongside) {
   // Chunks claimed as workers become free: a particle's cost varies with its
   // pose, and a worker may start late (`alongside`). A cost depends only on
   // the particle, so the split does not change the result.
-  if (!options_.partitioned) {
-    pool_->ParallelForDynamic(
-        options_.particles, kEvaluateGrain,
-        [&](int begin, int end, int worker) {
-          for (int i = begin; i < end; ++i) {
-            cost_[i] = cost->Cost(x_[i], worker) + proposal_cost_[0][i] +
-                       proposal_cost_[1][i];
-          }
-        },
-        alongside);
-    return;
-  }
   pool_->ParallelForDynamic(
       options_.particles, kEvaluateGrain,
       [&](int begin, int end, int worker) {
-        std::array<double, 2> arm;
-        for (int i = begin; i < end; ++i) {
-          cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
-          arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
-          arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
-          cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
-        }
+        for (int i = begin; i < end; ++i) EvaluateRange(cost, &i, 1, worker);
       },
       alongside);
+}
+
+double ParticleFilter::GroupScore(int group, int i) const {
+  const double c =
+      options_.partitioned ? arm_cost_[group][i] + shared_cost_[i] : cost_[i];
+  return std::isnan(c) ? std::numeric_limits<double>::infinity() : c;
+}
+
+std::array<double, 2> ParticleFilter::Search(ParticleCost* cost) {
+  const int n = options_.particles;
+  // Partitioned, each arm is searched by its own terms (plus the shared
+  // ones); otherwise the whole pose by the whole cost, as group 0.
+  const int groups = options_.partitioned ? 2 : 1;
+  const int group_dofs = options_.partitioned ? kDofsPerArm : kNumDofs;
+  const auto dofs = [&](Pose& p, int g) {
+    return p.segment(g * group_dofs, group_dofs);
+  };
+  // Each group's best particle: the lowest score, the first on ties.
+  std::array<int, 2> best_index{};
+  std::array<double, 2> start_score{}, best_score{};
+  Pose base = x_[0];
+  for (int g = 0; g < groups; ++g) {
+    int best = 0;
+    for (int i = 1; i < n; ++i) {
+      if (GroupScore(g, i) < GroupScore(g, best)) best = i;
+    }
+    best_index[g] = best;
+    start_score[g] = best_score[g] = GroupScore(g, best);
+    dofs(base, g) = dofs(x_[best], g);
+  }
+  const int candidates = options_.search_candidates;
+  search_pose_.resize(candidates);
+  search_shared_.resize(candidates);
+  search_arm_.resize(candidates);
+  double scale = options_.search_scale;
+  for (int round = 0; round < options_.search_rounds; ++round) {
+    // Candidates around the current best of every group at once.
+    pool_->ParallelForDynamic(
+        candidates, 1,
+        [&](int begin, int end, int worker) {
+          for (int c = begin; c < end; ++c) {
+            Stream rng(StreamKey(
+                options_.seed, static_cast<std::uint64_t>(search_frame_),
+                kSearchLayer + round, static_cast<std::uint64_t>(c)));
+            Pose p = base;
+            for (int d = 0; d < kNumDofs; ++d) {
+              p[d] += scale * options_.process_noise[d] * rng.Normal();
+            }
+            search_pose_[c] = Reflect(p);
+            cost->CostParts(search_pose_[c], worker, &search_shared_[c],
+                            &search_arm_[c]);
+          }
+        },
+        nullptr);
+    bool moved = false;
+    Pose next = base;
+    for (int g = 0; g < groups; ++g) {
+      int pick = -1;
+      for (int c = 0; c < candidates; ++c) {
+        const double score =
+            search_shared_[c] + (options_.partitioned
+                                     ? search_arm_[c][g]
+                                     : search_arm_[c][0] + search_arm_[c][1]);
+        if (std::isnan(score)) continue;
+        if (score < best_score[g]) {
+          best_score[g] = score;
+          pick = c;
+        }
+      }
+      if (pick >= 0) {
+        dofs(next, g) = dofs(search_pose_[pick], g);
+        moved = true;
+      }
+    }
+    base = next;
+    if (!moved) scale *= 0.5;
+  }
+  // The particles each improved group ranks worst take its searched pose.
+  const int share =
+      std::max(1, static_cast<int>(std::lround(options_.search_share * n)));
+  const int lag = options_.smoothing_lag;
+  search_order_.resize(n);
+  std::vector<int>& order = search_order_;
+  search_changed_.assign(n, 0);
+  std::array<double, 2> gain{};
+  for (int g = 0; g < groups; ++g) {
+    if (!(best_score[g] <= start_score[g] - options_.search_min_gain)) continue;
+    gain[g] = start_score[g] - best_score[g];
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
+      return GroupScore(g, i) > GroupScore(g, j);
+    });
+    for (int k = 0, taken = 0; k < n && taken < share; ++k) {
+      const int i = order[k];
+      if (i == best_index[g]) continue;
+      dofs(x_[i], g) = dofs(base, g);
+      dofs(x_prev_[i], g) = dofs(base, g);
+      // Its ancestors are those of the particle the search started from.
+      for (int l = 0; l < lag; ++l) {
+        const std::size_t from =
+            static_cast<std::size_t>(best_index[g]) * lag + l;
+        dofs(history_[static_cast<std::size_t>(i) * lag + l], g) =
+            dofs(history_[from], g);
+      }
+      for (int a = 0; a < 2; ++a) {
+        if (!options_.partitioned || a == g) proposal_cost_[a][i] = 0.0;
+      }
+      search_changed_[i] = 1;
+      ++taken;
+    }
+  }
+  if (gain[0] == 0.0 && gain[1] == 0.0) return gain;
+  // Weighted as the others: re-evaluated in full.
+  order.clear();
+  for (int i = 0; i < n; ++i) {
+    if (search_changed_[i] != 0) order.push_back(i);
+  }
+  pool_->ParallelForDynamic(
+      static_cast<int>(order.size()), kEvaluateGrain,
+      [&](int begin, int end, int worker) {
+        EvaluateRange(cost, order.data() + begin, end - begin, worker);
+      },
+      nullptr);
+  return gain;
 }
 
 double ParticleFilter::Normalise(std::vector<double>* log_w,
@@ -476,6 +615,10 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
     }
     t0 = std::chrono::steady_clock::now();
     Evaluate(cost, l == 0 ? alongside : nullptr);
+    if (l == 0 && options_.search_rounds > 0) {
+      search_frame_ = frame;
+      summary.search_gain = Search(cost);
+    }
     summary.weighting_ms += MsSince(t0);
     t0 = std::chrono::steady_clock::now();
     const double beta = std::pow(options_.anneal_rate, layers - 1 - l);

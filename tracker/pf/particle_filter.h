@@ -109,6 +109,25 @@ struct ParticleFilterOptions {
   // also draws on frames k - l + 1 .. k. 0 = off.
   int smoothing_lag = 4;
   static constexpr int kMaxSmoothingLag = 30;
+  // Beyond-paper local search (a small random search after the weighting,
+  // started from each arm's best particle): in each of `search_rounds`
+  // rounds, `search_candidates` poses are drawn around the current best of
+  // each arm with search_scale times the process noise (halved after a
+  // round that found nothing better), both arms moved in every candidate,
+  // and each arm keeps the lowest-cost candidate by its own terms plus the
+  // shared ones. Where an arm ends at least `search_min_gain` below its best
+  // particle, the `search_share` of the particles that arm ranks worst take
+  // the found pose (zero velocity, the best particle's ancestors) and are
+  // weighted like the others. Motion faster than the process noise leaves
+  // the cloud behind an arm that the image still shows; the search catches
+  // up. It draws from its own streams, so where it takes nothing the filter
+  // runs as without it. Without `partitioned`, the whole pose is searched by
+  // the whole cost. 0 rounds = off.
+  int search_rounds = 0;
+  int search_candidates = 32;
+  double search_scale = 4.0;  // times the process noise
+  double search_min_gain = 2.0;
+  double search_share = 0.05;
 
   static std::array<double, kNumDofs> UniformNoise(double sigma);
   // Throws InputError naming the field (with `source` as file).
@@ -119,6 +138,11 @@ struct FilterStepSummary {
   double ess = 0.0;  // effective sample size after weighting, 1/sum(w^2)
   bool resampled = false;
   double min_cost = 0.0;
+  // Per arm: how much lower the local search took that arm's cost (its
+  // terms plus the shared ones) than the best particle's; 0 where it took
+  // nothing (or is off). Without partitioned resampling, [0] is the gain on
+  // the whole cost and [1] is 0.
+  std::array<double, 2> search_gain{};
   double weighting_ms = 0.0;   // wall time, `alongside` included
   double resampling_ms = 0.0;  // prediction, normalisation and resampling
 };
@@ -165,6 +189,15 @@ class ParticleFilter {
   void Predict(int frame, bool measure);
   void Diffuse(int frame, int layer);
   void Evaluate(ParticleCost* cost, const std::function<void()>* alongside);
+  // Costs of the particles indices[0 .. count) (nullptr: 0 .. count).
+  void EvaluateRange(ParticleCost* cost, const int* indices, int count,
+                     int worker);
+  // The local search (ParticleFilterOptions::search_rounds) after Evaluate;
+  // returns the gain taken per arm (FilterStepSummary::search_gain).
+  std::array<double, 2> Search(ParticleCost* cost);
+  // The cost that resamples group `group` of particle i: with partitioned
+  // resampling, arm `group`'s terms plus the shared ones; else the total.
+  double GroupScore(int group, int i) const;
   // log_w_ += -beta * cost_, normalise into w_ (and the arms' weights);
   // returns ESS.
   double Weigh(double beta, bool accumulate);
@@ -202,6 +235,13 @@ class ParticleFilter {
   std::array<std::vector<double>, 2> arm_cost_, arm_log_w_, arm_w_;
   std::vector<int> ancestors_;
   std::array<std::vector<int>, 2> arm_ancestors_;
+  // Search scratch: candidate poses and their costs.
+  std::vector<Pose> search_pose_;
+  std::vector<double> search_shared_;
+  std::vector<std::array<double, 2>> search_arm_;
+  std::vector<int> search_order_;
+  std::vector<char> search_changed_;
+  int search_frame_ = 0;
 };
 
 // Systematic resampling: `n` ancestor indices for normalised weights `w`,

@@ -9,6 +9,7 @@
 #include <future>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
@@ -302,6 +303,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
     stat.resampling_ms = step.resampling_ms;
     stat.ess = step.ess;
     stat.min_cost = step.min_cost;
+    stat.search_gain = step.search_gain;
     summary.estimate.frames.push_back(k);
     summary.estimate.poses.push_back(filter.estimate());
     // With smoothing, frame k - lag is final now (frame 0, the
@@ -367,16 +369,19 @@ nlohmann::json RunJson(const TrackSummary& summary,
                        const std::string& input) {
   using nlohmann::json;
   json per_frame = json::array();
+  const bool search = options.config.filter.search_rounds > 0;
   for (const FrameStat& s : summary.frames) {
-    per_frame.push_back({{"frame", s.frame},
-                         {"ms", s.ms},
-                         {"ess", s.ess},
-                         {"features_ms", s.features_ms},
-                         {"weighting_ms", s.weighting_ms},
-                         {"lookahead_ms", s.lookahead_ms},
-                         {"resampling_ms", s.resampling_ms},
-                         {"min_cost", s.min_cost},
-                         {"skipped", s.skipped}});
+    json frame = {{"frame", s.frame},
+                  {"ms", s.ms},
+                  {"ess", s.ess},
+                  {"features_ms", s.features_ms},
+                  {"weighting_ms", s.weighting_ms},
+                  {"lookahead_ms", s.lookahead_ms},
+                  {"resampling_ms", s.resampling_ms},
+                  {"min_cost", s.min_cost},
+                  {"skipped", s.skipped}};
+    if (search) frame["search_gain"] = {s.search_gain[0], s.search_gain[1]};
+    per_frame.push_back(std::move(frame));
   }
   json rects = json::object();
   for (Side s : kSides) {

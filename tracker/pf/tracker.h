@@ -94,6 +94,7 @@ struct FrameStat {
   double lookahead_ms = 0.0;
   double ess = 0.0;
   double min_cost = 0.0;
+  std::array<double, 2> search_gain{};  // FilterStepSummary::search_gain
   bool skipped = false;
 };
 

@@ -291,10 +291,10 @@ TEST(ParticleFilter, WideFractionMixesTheProcessNoise) {
               0.001);
 }
 
-// QuadraticCost split by arm, recording every pose it is asked about in
-// call order (with one worker: particle order).
-class RecordingArmCost : public ParticleCost {
+// QuadraticCost split by arm (no shared terms), safe to call concurrently.
+class ArmQuadraticCost : public ParticleCost {
  public:
+  explicit ArmQuadraticCost(double scale) : scale_(scale) {}
   double Cost(const Pose& pose, int worker) override {
     double shared = 0.0;
     std::array<double, 2> arm;
@@ -303,17 +303,29 @@ class RecordingArmCost : public ParticleCost {
   }
   void CostParts(const Pose& pose, int, double* shared,
                  std::array<double, 2>* arm) override {
-    poses.push_back(pose);
     *shared = 0.0;
-    for (int a = 0; a < 2; ++a) {
-      (*arm)[a] = ArmCost(pose, a);
-    }
+    for (int a = 0; a < 2; ++a) (*arm)[a] = ArmCost(pose, a);
   }
   double ArmCost(const Pose& pose, int a) const {
     return (pose - target).segment<kDofsPerArm>(a * kDofsPerArm).squaredNorm() /
-           (0.1 * 0.1);
+           (scale_ * scale_);
   }
   Pose target = Pose::Zero();
+
+ private:
+  double scale_;
+};
+
+// ArmQuadraticCost (scale 0.1) recording every pose it is asked about in
+// call order (with one worker: particle order).
+class RecordingArmCost : public ArmQuadraticCost {
+ public:
+  RecordingArmCost() : ArmQuadraticCost(0.1) {}
+  void CostParts(const Pose& pose, int worker, double* shared,
+                 std::array<double, 2>* arm) override {
+    poses.push_back(pose);
+    ArmQuadraticCost::CostParts(pose, worker, shared, arm);
+  }
   std::vector<Pose> poses;
 };
 
@@ -464,6 +476,110 @@ TEST(ParticleFilter, SmoothedEstimatesCatchUpWithADriftingTarget) {
   EXPECT_THROW(f.LaggedEstimate(-1), std::invalid_argument);
 }
 
+// The right arm's largest joint error after each of `frames` steps towards
+// a target that jumped 0.3 rad on every right-arm DOF (15 process-noise
+// deviations) at frame 1; the left arm's target stays.
+std::vector<double> ErrorsAfterAJump(
+    const ParticleFilterOptions& o, int frames,
+    std::vector<std::array<double, 2>>* gains = nullptr) {
+  ThreadPool pool(2);
+  ParticleFilter f(FreeModel(), o, &pool);
+  ArmQuadraticCost cost(0.05);
+  f.Initialise(Pose::Zero());
+  cost.target.head<kDofsPerArm>().setConstant(0.3);
+  std::vector<double> errors;
+  for (int k = 1; k <= frames; ++k) {
+    const FilterStepSummary step = f.Step(k, &cost);
+    if (gains != nullptr) gains->push_back(step.search_gain);
+    errors.push_back(
+        (f.estimate() - cost.target).head<kDofsPerArm>().cwiseAbs().maxCoeff());
+    // Without partitions the left arm shares the right arm's weights.
+    EXPECT_LT(f.estimate().tail<kDofsPerArm>().cwiseAbs().maxCoeff(),
+              o.partitioned ? 0.05 : 0.15);
+  }
+  return errors;
+}
+
+ParticleFilterOptions JumpOptions() {
+  ParticleFilterOptions o;
+  o.particles = 200;
+  o.seed = 5;
+  o.smoothing_lag = 0;
+  o.process_noise = ParticleFilterOptions::UniformNoise(0.02);
+  return o;
+}
+
+TEST(ParticleFilter, SearchCatchesUpWithAJumpTheNoiseCannotFollow) {
+  ParticleFilterOptions o = JumpOptions();
+  std::vector<std::array<double, 2>> gains;
+  const std::vector<double> plain = ErrorsAfterAJump(o, 4, &gains);
+  EXPECT_EQ(gains[0][0], 0.0);  // off
+  o.search_rounds = 3;
+  gains.clear();
+  const std::vector<double> searched = ErrorsAfterAJump(o, 4, &gains);
+  // The noise alone covers a few hundredths of a radian per frame.
+  EXPECT_GT(plain.back(), 0.15);
+  EXPECT_LT(searched.back(), 0.5 * plain.back());
+  EXPECT_LT(searched.back(), 0.1);
+  // The right arm's search paid on the first frame; the left arm, already
+  // at its target, never gains the 2 the search needs.
+  EXPECT_GE(gains[0][0], o.search_min_gain);
+  for (const auto& g : gains) EXPECT_EQ(g[1], 0.0);
+}
+
+TEST(ParticleFilter, SearchWithoutPartitionsSearchesTheWholePose) {
+  ParticleFilterOptions o = JumpOptions();
+  o.partitioned = false;
+  std::vector<std::array<double, 2>> gains;
+  const std::vector<double> plain = ErrorsAfterAJump(o, 4);
+  o.search_rounds = 3;
+  const std::vector<double> searched = ErrorsAfterAJump(o, 4, &gains);
+  EXPECT_GT(plain.back(), 0.15);
+  EXPECT_LT(searched.back(), 0.1);
+  EXPECT_GE(gains[0][0], o.search_min_gain);
+  for (const auto& g : gains) EXPECT_EQ(g[1], 0.0);
+}
+
+TEST(ParticleFilter, SearchBelowItsGainLeavesTheFilterUnchanged) {
+  // The search draws from its own streams: when it finds nothing worth
+  // taking, the filter runs as without it, bit for bit.
+  ParticleFilterOptions o = JumpOptions();
+  const std::vector<double> plain = ErrorsAfterAJump(o, 3);
+  o.search_rounds = 2;
+  o.search_min_gain = 1e12;
+  const std::vector<double> gated = ErrorsAfterAJump(o, 3);
+  ASSERT_EQ(gated.size(), plain.size());
+  for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_EQ(gated[k], plain[k]);
+}
+
+TEST(ParticleFilter, SearchIsDeterministicWhateverTheThreadCount) {
+  std::vector<Pose> runs[3];
+  const int threads[3] = {1, 2, 5};
+  for (int r = 0; r < 3; ++r) {
+    ThreadPool pool(threads[r]);
+    ParticleFilterOptions o = JumpOptions();
+    o.particles = 61;
+    o.search_rounds = 3;
+    o.search_candidates = 13;
+    o.smoothing_lag = 2;
+    ParticleFilter f(FreeModel(), o, &pool);
+    ArmQuadraticCost cost(0.05);
+    f.Initialise(Pose::Zero());
+    for (int k = 1; k < 8; ++k) {
+      cost.target = 3.0 * Target(k);
+      f.Step(k, &cost);
+      runs[r].push_back(f.LaggedEstimate(2));
+    }
+  }
+  for (int r = 1; r < 3; ++r) {
+    for (std::size_t k = 0; k < runs[0].size(); ++k) {
+      for (int d = 0; d < kNumDofs; ++d) {
+        EXPECT_EQ(runs[r][k][d], runs[0][k][d]) << "threads " << threads[r];
+      }
+    }
+  }
+}
+
 // Check() of `o` throws an InputError whose message names `field`.
 void ExpectRejectedNaming(const ParticleFilterOptions& o,
                           const std::string& field) {
@@ -493,6 +609,21 @@ TEST(ParticleFilterOptions, CheckNamesTheField) {
   o = ParticleFilterOptions{};
   o.wide_fraction = 1.5;
   ExpectRejectedNaming(o, "filter.wide_fraction");
+  o = ParticleFilterOptions{};
+  o.search_rounds = -1;
+  ExpectRejectedNaming(o, "filter.search.rounds");
+  o = ParticleFilterOptions{};
+  o.search_candidates = 0;
+  ExpectRejectedNaming(o, "filter.search.candidates");
+  o = ParticleFilterOptions{};
+  o.search_scale = 0.0;
+  ExpectRejectedNaming(o, "filter.search.scale");
+  o = ParticleFilterOptions{};
+  o.search_min_gain = std::nan("");
+  ExpectRejectedNaming(o, "filter.search.min_gain");
+  o = ParticleFilterOptions{};
+  o.search_share = 0.0;
+  ExpectRejectedNaming(o, "filter.search.share");
 }
 
 }  // namespace

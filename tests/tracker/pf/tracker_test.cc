@@ -507,6 +507,8 @@ TEST_F(TrackCommand, WritesEstimateAndRunJson) {
   EXPECT_EQ(j["particles"], 40);
   EXPECT_EQ(j["per_frame"].size(), 6u);
   EXPECT_TRUE(j["per_frame"][1].contains("ess"));
+  // The local search is on by default: its gains per arm.
+  EXPECT_EQ(j["per_frame"][1]["search_gain"].size(), 2u);
   for (const char* key :
        {"features_ms", "weighting_ms", "resampling_ms", "lookahead_ms"}) {
     EXPECT_TRUE(j["timing"].contains(key)) << key;
@@ -522,6 +524,33 @@ TEST_F(TrackCommand, WritesEstimateAndRunJson) {
   EXPECT_EQ(
       RunTrack(Seq().string() + " -o " + out.string() + kFlags + " --force"),
       0);
+}
+
+TEST_F(TrackCommand, SearchGainsInRunJsonSameOutputWhateverTheThreads) {
+  const fs::path config = Dir() / "search.yaml";
+  // min_gain 0: the search's pose is taken wherever it is any better.
+  std::ofstream(config) << "filter: {search: {rounds: 2, min_gain: 0}}\n";
+  std::string est[2];
+  for (int t = 1; t <= 2; ++t) {
+    const fs::path out = Dir() / ("out_search_" + std::to_string(t));
+    ASSERT_EQ(RunTrack(Seq().string() + " -o " + out.string() +
+                       " --particles 40 --seed 3 --quiet --config " +
+                       config.string() + " --threads " + std::to_string(t)),
+              0);
+    est[t - 1] = ReadText(out / "estimate.csv");
+    const auto j = nlohmann::json::parse(ReadText(out / "run.json"));
+    EXPECT_EQ(j["config"]["filter"]["search"]["rounds"], 2);
+    double taken = 0.0;
+    for (const auto& f : j["per_frame"]) {
+      ASSERT_TRUE(f.contains("search_gain"));
+      for (double g : f["search_gain"].get<std::vector<double>>()) {
+        EXPECT_GE(g, 0.0);
+        taken += g;
+      }
+    }
+    EXPECT_GT(taken, 0.0);
+  }
+  EXPECT_EQ(est[0], est[1]);
 }
 
 TEST_F(TrackCommand, ThreadsDefaultToEveryHardwareThreadSameOutput) {
@@ -1005,10 +1034,15 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
       " --camera " + (Dir() / "cam_intrinsics.yaml").string();
 
   // No pose in the camera file: placed from the joints, where cam2.yaml is,
-  // and the same track as with cam2.yaml.
+  // and the same track as with cam2.yaml. Both tracks without the local
+  // search, whose all-or-nothing hand-over (filter.search.min_gain) turns the
+  // cameras' rounding differences into different tracks on some frames.
+  const fs::path no_search = Dir() / "no_search.yaml";
+  std::ofstream(no_search) << "filter: {search: {rounds: 0}}\n";
+  const std::string track_flags = kFlags + " --config " + no_search.string();
   const fs::path out = Dir() / "out_placed";
   ASSERT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out.string() +
-                     intrinsics + joints_init + kFlags),
+                     intrinsics + joints_init + track_flags),
             0);
   auto run = nlohmann::json::parse(ReadText(out / "run.json"));
   EXPECT_EQ(run["camera"]["pose_source"], "joints_px");
@@ -1034,7 +1068,7 @@ TEST_F(TrackCommand, CameraIsPlacedFromTheJointsOfFrameZero) {
   }
   const fs::path out_given = Dir() / "out_placed_given";
   ASSERT_EQ(RunTrack((Seq() / "frames").string() + " -o " + out_given.string() +
-                     flags + kFlags),
+                     flags + track_flags),
             0);
   const PoseTable a = ReadPoseCsv((out / "estimate.csv").string());
   const PoseTable b = ReadPoseCsv((out_given / "estimate.csv").string());
@@ -1418,6 +1452,21 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
                           "extension_from_init");
   ExpectConfigErrorNaming(dir, "prior: {dof_weight: {r_elbow_flex: -1}}\n",
                           "prior.dof_weight.r_elbow_flex");
+  EXPECT_EQ(d.filter.search_rounds, 3);
+  std::ofstream(dir / "search.yaml")
+      << "filter: {search: {rounds: 3, candidates: 16, scale: 5, min_gain: "
+         "1.5, share: 0.1}}\n";
+  const TrackerConfig sr = LoadTrackerConfig((dir / "search.yaml").string());
+  EXPECT_EQ(sr.filter.search_rounds, 3);
+  EXPECT_EQ(sr.filter.search_candidates, 16);
+  EXPECT_EQ(sr.filter.search_scale, 5.0);
+  EXPECT_EQ(sr.filter.search_min_gain, 1.5);
+  EXPECT_EQ(sr.filter.search_share, 0.1);
+  ExpectConfigErrorNaming(dir, "filter: {search: {roundz: 1}}\n", "roundz");
+  ExpectConfigErrorNaming(dir, "filter: {search: {share: 0.9}}\n",
+                          "filter.search.share");
+  ExpectConfigErrorNaming(dir, "filter: {search: {rounds: -1}}\n",
+                          "filter.search.rounds");
   fs::remove_all(dir);
 }
 
