@@ -377,15 +377,18 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost) {
   search_changed_.assign(n, 0);
   std::array<double, 2> gain{};
   for (int g = 0; g < groups; ++g) {
-    if (!(best_score[g] <= start_score[g] - options_.search_min_gain)) continue;
+    // (A group with no finite cost falls back to uniform weights instead.)
+    if (!std::isfinite(start_score[g]) ||
+        !(best_score[g] <= start_score[g] - options_.search_min_gain)) {
+      continue;
+    }
     gain[g] = start_score[g] - best_score[g];
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
       return GroupScore(g, i) > GroupScore(g, j);
     });
-    for (int k = 0, taken = 0; k < n && taken < share; ++k) {
+    for (int k = 0; k < share; ++k) {
       const int i = order[k];
-      if (i == best_index[g]) continue;
       dofs(x_[i], g) = dofs(base, g);
       dofs(x_prev_[i], g) = dofs(base, g);
       // Its ancestors are those of the particle the search started from.
@@ -399,7 +402,6 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost) {
         if (!options_.partitioned || a == g) proposal_cost_[a][i] = 0.0;
       }
       search_changed_[i] = 1;
-      ++taken;
     }
   }
   if (gain[0] == 0.0 && gain[1] == 0.0) return gain;

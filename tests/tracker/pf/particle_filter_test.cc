@@ -527,6 +527,14 @@ TEST(ParticleFilter, SearchCatchesUpWithAJumpTheNoiseCannotFollow) {
   for (const auto& g : gains) EXPECT_EQ(g[1], 0.0);
 }
 
+TEST(ParticleFilter, SearchHandsItsPoseToASingleParticle) {
+  ParticleFilterOptions o = JumpOptions();
+  o.particles = 1;
+  o.search_rounds = 4;
+  const std::vector<double> searched = ErrorsAfterAJump(o, 4);
+  EXPECT_LT(searched.back(), 0.1);
+}
+
 TEST(ParticleFilter, SearchWithoutPartitionsSearchesTheWholePose) {
   ParticleFilterOptions o = JumpOptions();
   o.partitioned = false;
