@@ -15,12 +15,16 @@
 //   * `layers` > 1: annealed layers (Deutscher et al., ref. [7]) - weight with
 //     cost * beta_l, resample, diffuse with shrinking noise, repeat;
 //   * `flip_fraction`: kinematic depth flips of an arm (depth_flip.h) as a
-//     proposal, with the importance-weight correction of `flip_prior`.
+//     proposal, with the importance-weight correction of `flip_prior`;
+//   * `search_rounds` > 0: a local search from each arm's best particle
+//     after the weighting (on in the tracker's defaults, config.h).
 //
 // Determinism: every particle draws from its own stream keyed by
-// (seed, frame, layer, particle); costs are evaluated in parallel into
-// per-particle slots; every sum and the resampling run on one thread in
-// particle order. Same seed, same output, whatever the thread count.
+// (seed, frame, layer, particle), every search candidate from one keyed by
+// (seed, frame, round, candidate); costs are evaluated in parallel into
+// per-particle slots; every sum, the search's choices and the resampling
+// run on one thread in particle order. Same seed, same output, whatever the
+// thread count.
 #ifndef QMOCAP_TRACKER_PF_PARTICLE_FILTER_H_
 #define QMOCAP_TRACKER_PF_PARTICLE_FILTER_H_
 
