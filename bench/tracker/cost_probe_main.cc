@@ -60,10 +60,8 @@ int main(int argc, char** argv) {
     if (r.area() > 0)
       lik.SetReference(
           s, HistogramOfRect(f.bins, f.colour_bins, r, f.colour_soft));
-    if (config.likelihood.prior.extension_from_init) {
-      lik.SetExtensionAllowance(s,
-                                std::max(0.0, ExtensionAngle(gt.poses[0], s)));
-    }
+    lik.SetExtensionAllowance(
+        s, ExtensionAllowance(config.likelihood.prior, gt.poses[0], s));
   }
   for (int i = 3; i < argc; ++i) {
     if (std::string(argv[i]) == "--config" ||

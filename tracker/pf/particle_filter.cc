@@ -263,20 +263,16 @@ void ParticleFilter::Diffuse(int frame, int layer) {
   });
 }
 
-void ParticleFilter::EvaluateRange(ParticleCost* cost, const int* indices,
-                                   int count, int worker) {
-  std::array<double, 2> arm;
-  for (int k = 0; k < count; ++k) {
-    const int i = indices != nullptr ? indices[k] : k;
-    if (options_.partitioned) {
-      cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
-      arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
-      arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
-      cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
-    } else {
-      cost_[i] = cost->Cost(x_[i], worker) + proposal_cost_[0][i] +
-                 proposal_cost_[1][i];
-    }
+void ParticleFilter::EvaluateParticle(ParticleCost* cost, int i, int worker) {
+  if (options_.partitioned) {
+    std::array<double, 2> arm;
+    cost->CostParts(x_[i], worker, &shared_cost_[i], &arm);
+    arm_cost_[0][i] = arm[0] + proposal_cost_[0][i];
+    arm_cost_[1][i] = arm[1] + proposal_cost_[1][i];
+    cost_[i] = shared_cost_[i] + arm_cost_[0][i] + arm_cost_[1][i];
+  } else {
+    cost_[i] =
+        cost->Cost(x_[i], worker) + proposal_cost_[0][i] + proposal_cost_[1][i];
   }
 }
 
@@ -288,7 +284,7 @@ void ParticleFilter::Evaluate(ParticleCost* cost,
   pool_->ParallelForDynamic(
       options_.particles, kEvaluateGrain,
       [&](int begin, int end, int worker) {
-        for (int i = begin; i < end; ++i) EvaluateRange(cost, &i, 1, worker);
+        for (int i = begin; i < end; ++i) EvaluateParticle(cost, i, worker);
       },
       alongside);
 }
@@ -299,7 +295,7 @@ double ParticleFilter::GroupScore(int group, int i) const {
   return std::isnan(c) ? std::numeric_limits<double>::infinity() : c;
 }
 
-std::array<double, 2> ParticleFilter::Search(ParticleCost* cost) {
+std::array<double, 2> ParticleFilter::Search(ParticleCost* cost, int frame) {
   const int n = options_.particles;
   // Partitioned, each arm is searched by its own terms (plus the shared
   // ones); otherwise the whole pose by the whole cost, as group 0.
@@ -332,9 +328,9 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost) {
         candidates, 1,
         [&](int begin, int end, int worker) {
           for (int c = begin; c < end; ++c) {
-            Stream rng(StreamKey(
-                options_.seed, static_cast<std::uint64_t>(search_frame_),
-                kSearchLayer + round, static_cast<std::uint64_t>(c)));
+            Stream rng(
+                StreamKey(options_.seed, static_cast<std::uint64_t>(frame),
+                          kSearchLayer + round, static_cast<std::uint64_t>(c)));
             Pose p = base;
             for (int d = 0; d < kNumDofs; ++d) {
               p[d] += scale * options_.process_noise[d] * rng.Normal();
@@ -413,7 +409,9 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost) {
   pool_->ParallelForDynamic(
       static_cast<int>(order.size()), kEvaluateGrain,
       [&](int begin, int end, int worker) {
-        EvaluateRange(cost, order.data() + begin, end - begin, worker);
+        for (int k = begin; k < end; ++k) {
+          EvaluateParticle(cost, order[k], worker);
+        }
       },
       nullptr);
   return gain;
@@ -618,8 +616,7 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
     t0 = std::chrono::steady_clock::now();
     Evaluate(cost, l == 0 ? alongside : nullptr);
     if (l == 0 && options_.search_rounds > 0) {
-      search_frame_ = frame;
-      summary.search_gain = Search(cost);
+      summary.search_gain = Search(cost, frame);
     }
     summary.weighting_ms += MsSince(t0);
     t0 = std::chrono::steady_clock::now();

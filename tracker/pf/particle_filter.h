@@ -193,12 +193,13 @@ class ParticleFilter {
   void Predict(int frame, bool measure);
   void Diffuse(int frame, int layer);
   void Evaluate(ParticleCost* cost, const std::function<void()>* alongside);
-  // Costs of the particles indices[0 .. count) (nullptr: 0 .. count).
-  void EvaluateRange(ParticleCost* cost, const int* indices, int count,
-                     int worker);
-  // The local search (ParticleFilterOptions::search_rounds) after Evaluate;
-  // returns the gain taken per arm (FilterStepSummary::search_gain).
-  std::array<double, 2> Search(ParticleCost* cost);
+  // cost_ (and with partitioned resampling the arms' and shared costs) of
+  // particle i.
+  void EvaluateParticle(ParticleCost* cost, int i, int worker);
+  // The local search (ParticleFilterOptions::search_rounds) after Evaluate
+  // of `frame`; returns the gain taken per arm
+  // (FilterStepSummary::search_gain).
+  std::array<double, 2> Search(ParticleCost* cost, int frame);
   // The cost that resamples group `group` of particle i: with partitioned
   // resampling, arm `group`'s terms plus the shared ones; else the total.
   double GroupScore(int group, int i) const;
@@ -245,7 +246,6 @@ class ParticleFilter {
   std::vector<std::array<double, 2>> search_arm_;
   std::vector<int> search_order_;
   std::vector<char> search_changed_;
-  int search_frame_ = 0;
 };
 
 // Systematic resampling: `n` ancestor indices for normalised weights `w`,

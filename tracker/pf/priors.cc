@@ -105,6 +105,13 @@ double ExtensionAngle(const Pose& pose, Side side) {
   return BackAngle(pose[FirstDof(side)], std::cos(pose[FirstDof(side) + 1]));
 }
 
+double ExtensionAllowance(const StabilisationOptions& options,
+                          const Pose& initial, Side side) {
+  return options.extension_from_init
+             ? std::max(0.0, ExtensionAngle(initial, side))
+             : 0.0;
+}
+
 double ExtensionCost(const Pose& pose, Side side, double extension_k,
                      double allowance) {
   const double flex = pose[FirstDof(side)];

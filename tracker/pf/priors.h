@@ -86,6 +86,12 @@ double ExtensionCost(const Pose& pose, Side side, double extension_k,
 // sense of ExtensionCost (radians; <= 0 in front of it).
 double ExtensionAngle(const Pose& pose, Side side);
 
+// The `allowance` of ExtensionCost for `side`: with
+// options.extension_from_init, how far the initial pose holds that upper arm
+// behind the coronal plane (0 where it is in front); else 0.
+double ExtensionAllowance(const StabilisationOptions& options,
+                          const Pose& initial, Side side);
+
 struct CollisionOptions {
   // Interpenetration tolerated before f_c = 1 (metres): the model's shapes
   // are approximate and real limbs touch.

@@ -181,11 +181,9 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       const std::optional<ColourHistogram>& ref =
           refs[i] ? refs[i] : refs[1 - i];
       if (ref && ref->count > 0) likelihood.SetReference(s, *ref);
-      if (config.likelihood.prior.extension_from_init) {
-        summary.extension_allowance[i] =
-            std::max(0.0, ExtensionAngle(setup->initial, s));
-        likelihood.SetExtensionAllowance(s, summary.extension_allowance[i]);
-      }
+      summary.extension_allowance[i] =
+          ExtensionAllowance(config.likelihood.prior, setup->initial, s);
+      likelihood.SetExtensionAllowance(s, summary.extension_allowance[i]);
     }
     stat.ms = MsSince(t0);
     stat.ess = filter.size();

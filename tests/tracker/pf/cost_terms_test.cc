@@ -734,6 +734,18 @@ TEST(ExtensionPrior, AllowanceMovesTheOnset) {
   }
 }
 
+// The allowance qmocap-track and the cost probe take from the initial pose.
+TEST(ExtensionPrior, AllowanceFromTheInitialPose) {
+  StabilisationOptions o;
+  Pose initial = Pose::Zero();
+  initial[FirstDof(Side::kRight)] = -12 * kDeg;  // held back
+  initial[FirstDof(Side::kLeft)] = 8 * kDeg;     // in front
+  EXPECT_NEAR(ExtensionAllowance(o, initial, Side::kRight), 12 * kDeg, 1e-15);
+  EXPECT_EQ(ExtensionAllowance(o, initial, Side::kLeft), 0.0);
+  o.extension_from_init = false;
+  EXPECT_EQ(ExtensionAllowance(o, initial, Side::kRight), 0.0);
+}
+
 TEST(Collision, RestPoseIsFree) {
   const Model model;
   EXPECT_FALSE(InCollision(model, ForwardKinematics(model, Pose::Zero()), {}));
