@@ -152,6 +152,32 @@ ParticleFilter::ParticleFilter(const Model& model,
   }
 }
 
+void ParticleFilter::SetSearchProposals(std::vector<Pose> poses,
+                                        std::vector<Side> sides) {
+  if (poses.size() != sides.size()) {
+    throw std::invalid_argument("SetSearchProposals: one side per pose");
+  }
+  proposals_ = std::move(poses);
+  proposal_sides_ = std::move(sides);
+  SetSearchProposalsFrom(&proposals_, &proposal_sides_);
+}
+
+void ParticleFilter::DropProposals() {
+  proposals_.clear();
+  proposal_sides_.clear();
+  proposal_poses_from_ = nullptr;
+  proposal_sides_from_ = nullptr;
+}
+
+void ParticleFilter::SetSearchProposalsFrom(const std::vector<Pose>* poses,
+                                            const std::vector<Side>* sides) {
+  if ((poses == nullptr) != (sides == nullptr)) {
+    throw std::invalid_argument("SetSearchProposalsFrom: poses and sides");
+  }
+  proposal_poses_from_ = poses;
+  proposal_sides_from_ = sides;
+}
+
 void ParticleFilter::Initialise(const Pose& pose) {
   initial_ = model_.Clamp(pose);
   estimate_ = initial_;
@@ -318,9 +344,71 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost, int frame) {
     dofs(base, g) = dofs(x_[best], g);
   }
   const int candidates = options_.search_candidates;
-  search_pose_.resize(candidates);
-  search_shared_.resize(candidates);
-  search_arm_.resize(candidates);
+  static const std::vector<Pose> kNoPoses;
+  static const std::vector<Side> kNoSides;
+  const std::vector<Pose>& proposal_poses =
+      proposal_poses_from_ != nullptr ? *proposal_poses_from_ : kNoPoses;
+  const std::vector<Side>& proposal_sides =
+      proposal_sides_from_ != nullptr ? *proposal_sides_from_ : kNoSides;
+  if (proposal_poses.size() != proposal_sides.size()) {
+    throw std::invalid_argument("search proposals: one side per pose");
+  }
+  const int proposals = static_cast<int>(proposal_poses.size());
+  search_pose_.resize(std::max(candidates, proposals));
+  search_shared_.resize(search_pose_.size());
+  search_arm_.resize(search_pose_.size());
+  // Moves each group of `base` to the candidate among search_pose_[0,
+  // count) (only those of its side, with `sides`) that lowers its score
+  // below best_score the most; says whether any group moved.
+  const auto take_best = [&](int count, const std::vector<Side>* sides) {
+    bool moved = false;
+    Pose next = base;
+    for (int g = 0; g < groups; ++g) {
+      int pick = -1;
+      for (int c = 0; c < count; ++c) {
+        if (sides != nullptr && static_cast<int>((*sides)[c]) != g) continue;
+        const double score =
+            search_shared_[c] + (options_.partitioned
+                                     ? search_arm_[c][g]
+                                     : search_arm_[c][0] + search_arm_[c][1]);
+        if (std::isnan(score)) continue;
+        if (score < best_score[g]) {
+          best_score[g] = score;
+          pick = c;
+        }
+      }
+      if (pick >= 0) {
+        dofs(next, g) = dofs(search_pose_[pick], g);
+        moved = true;
+      }
+    }
+    base = next;
+    return moved;
+  };
+  // The proposals first, each on the arm it moves (the other arm at the
+  // best particle's).
+  if (proposals > 0) {
+    for (int c = 0; c < proposals; ++c) {
+      Pose p = proposal_poses[c];
+      if (options_.partitioned) {
+        const int g = static_cast<int>(proposal_sides[c]);
+        p = base;
+        dofs(p, g) = proposal_poses[c].segment(g * group_dofs, group_dofs);
+      }
+      search_pose_[c] = Reflect(p);
+    }
+    pool_->ParallelForDynamic(
+        proposals, 1,
+        [&](int begin, int end, int worker) {
+          for (int c = begin; c < end; ++c) {
+            cost->CostParts(search_pose_[c], worker, &search_shared_[c],
+                            &search_arm_[c]);
+          }
+        },
+        nullptr);
+    take_best(proposals, options_.partitioned ? &proposal_sides : nullptr);
+  }
+  DropProposals();
   double scale = options_.search_scale;
   for (int round = 0; round < options_.search_rounds; ++round) {
     // Candidates around the current best of every group at once.
@@ -341,28 +429,7 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost, int frame) {
           }
         },
         nullptr);
-    bool moved = false;
-    Pose next = base;
-    for (int g = 0; g < groups; ++g) {
-      int pick = -1;
-      for (int c = 0; c < candidates; ++c) {
-        const double score =
-            search_shared_[c] + (options_.partitioned
-                                     ? search_arm_[c][g]
-                                     : search_arm_[c][0] + search_arm_[c][1]);
-        if (std::isnan(score)) continue;
-        if (score < best_score[g]) {
-          best_score[g] = score;
-          pick = c;
-        }
-      }
-      if (pick >= 0) {
-        dofs(next, g) = dofs(search_pose_[pick], g);
-        moved = true;
-      }
-    }
-    base = next;
-    if (!moved) scale *= 0.5;
+    if (!take_best(candidates, nullptr)) scale *= 0.5;
   }
   // The particles each improved group ranks worst take its searched pose.
   const int share =
@@ -601,6 +668,7 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
       (*alongside)();
       summary.weighting_ms = MsSince(t0);
     }
+    DropProposals();
     return summary;
   }
   summary.resampling_ms += MsSince(t0);
@@ -615,7 +683,8 @@ FilterStepSummary ParticleFilter::Step(int frame, ParticleCost* cost,
     }
     t0 = std::chrono::steady_clock::now();
     Evaluate(cost, l == 0 ? alongside : nullptr);
-    if (l == 0 && options_.search_rounds > 0) {
+    if (l == 0 &&
+        (options_.search_rounds > 0 || proposal_poses_from_ != nullptr)) {
       summary.search_gain = Search(cost, frame);
     }
     summary.weighting_ms += MsSince(t0);

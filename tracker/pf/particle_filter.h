@@ -17,7 +17,9 @@
 //   * `flip_fraction`: kinematic depth flips of an arm (depth_flip.h) as a
 //     proposal, with the importance-weight correction of `flip_prior`;
 //   * `search_rounds` > 0: a local search from each arm's best particle
-//     after the weighting (on in the tracker's defaults, config.h).
+//     after the weighting (on in the tracker's defaults, config.h), which
+//     also weighs the caller's proposals (SetSearchProposals; the tracker's
+//     come from the hands' colour, hand_proposals.h).
 //
 // Determinism: every particle draws from its own stream keyed by
 // (seed, frame, layer, particle), every search candidate from one keyed by
@@ -175,6 +177,20 @@ class ParticleFilter {
   FilterStepSummary Step(int frame, ParticleCost* cost, bool measure = true,
                          const std::function<void()>* alongside = nullptr);
 
+  // Extra candidates for the next Step's local search (hand_proposals.h):
+  // pose i moves arm sides[i] (with partitioned resampling; otherwise the
+  // whole pose is a candidate). They are weighed before the random rounds,
+  // which then start from the best of them where it beats the best
+  // particle; the search's min_gain rule decides as for the others. Used by
+  // one Step, then dropped. The search runs for them even with
+  // search_rounds 0.
+  void SetSearchProposals(std::vector<Pose> poses, std::vector<Side> sides);
+  // The same, read only when the search runs, after the weighting and its
+  // `alongside` (Step), which may fill them: both must stay valid until the
+  // next Step returns. The sizes must agree by then.
+  void SetSearchProposalsFrom(const std::vector<Pose>* poses,
+                              const std::vector<Side>* sides);
+
   const Pose& estimate() const { return estimate_; }
   // The estimate of the frame `lag` steps back (0 <= lag <= smoothing_lag)
   // under the current weights: the weighted circular mean of the particles'
@@ -200,6 +216,7 @@ class ParticleFilter {
   // of `frame`; returns the gain taken per arm
   // (FilterStepSummary::search_gain).
   std::array<double, 2> Search(ParticleCost* cost, int frame);
+  void DropProposals();
   // The cost that resamples group `group` of particle i: with partitioned
   // resampling, arm `group`'s terms plus the shared ones; else the total.
   double GroupScore(int group, int i) const;
@@ -246,6 +263,11 @@ class ParticleFilter {
   std::vector<std::array<double, 2>> search_arm_;
   std::vector<int> search_order_;
   std::vector<char> search_changed_;
+  // The next Step's proposals: owned (SetSearchProposals) or the caller's.
+  std::vector<Pose> proposals_;
+  std::vector<Side> proposal_sides_;
+  const std::vector<Pose>* proposal_poses_from_ = nullptr;
+  const std::vector<Side>* proposal_sides_from_ = nullptr;
 };
 
 // Systematic resampling: `n` ancestor indices for normalised weights `w`,

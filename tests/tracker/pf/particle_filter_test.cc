@@ -560,32 +560,90 @@ TEST(ParticleFilter, SearchBelowItsGainLeavesTheFilterUnchanged) {
   for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_EQ(gated[k], plain[k]);
 }
 
+// With and without proposals (SetSearchProposals) on every frame.
 TEST(ParticleFilter, SearchIsDeterministicWhateverTheThreadCount) {
-  std::vector<Pose> runs[3];
-  const int threads[3] = {1, 2, 5};
-  for (int r = 0; r < 3; ++r) {
-    ThreadPool pool(threads[r]);
-    ParticleFilterOptions o = JumpOptions();
-    o.particles = 61;
-    o.search_rounds = 3;
-    o.search_candidates = 13;
-    o.smoothing_lag = 2;
-    ParticleFilter f(FreeModel(), o, &pool);
-    ArmQuadraticCost cost(0.05);
-    f.Initialise(Pose::Zero());
-    for (int k = 1; k < 8; ++k) {
-      cost.target = 3.0 * Target(k);
-      f.Step(k, &cost);
-      runs[r].push_back(f.LaggedEstimate(2));
+  for (const bool proposals : {false, true}) {
+    SCOPED_TRACE(proposals ? "proposals" : "random rounds only");
+    std::vector<Pose> runs[3];
+    const int threads[3] = {1, 2, 5};
+    for (int r = 0; r < 3; ++r) {
+      ThreadPool pool(threads[r]);
+      ParticleFilterOptions o = JumpOptions();
+      o.particles = 61;
+      o.search_rounds = 3;
+      o.search_candidates = 13;
+      o.smoothing_lag = 2;
+      ParticleFilter f(FreeModel(), o, &pool);
+      ArmQuadraticCost cost(0.05);
+      f.Initialise(Pose::Zero());
+      for (int k = 1; k < 8; ++k) {
+        cost.target = 3.0 * Target(k);
+        if (proposals) {
+          std::vector<Pose> poses;
+          std::vector<Side> sides;
+          for (int c = 0; c < 9; ++c) {
+            poses.push_back(cost.target + 0.02 * (c - 4) * Pose::Ones());
+            sides.push_back(c % 2 == 0 ? Side::kRight : Side::kLeft);
+          }
+          f.SetSearchProposals(poses, sides);
+        }
+        f.Step(k, &cost);
+        runs[r].push_back(f.LaggedEstimate(2));
+      }
     }
-  }
-  for (int r = 1; r < 3; ++r) {
-    for (std::size_t k = 0; k < runs[0].size(); ++k) {
-      for (int d = 0; d < kNumDofs; ++d) {
-        EXPECT_EQ(runs[r][k][d], runs[0][k][d]) << "threads " << threads[r];
+    for (int r = 1; r < 3; ++r) {
+      for (std::size_t k = 0; k < runs[0].size(); ++k) {
+        for (int d = 0; d < kNumDofs; ++d) {
+          EXPECT_EQ(runs[r][k][d], runs[0][k][d]) << "threads " << threads[r];
+        }
       }
     }
   }
+}
+
+// A step with one proposal at the jumped target of the right arm (and, for
+// the left arm, one far from its target) and no random rounds.
+TEST(ParticleFilter, SearchProposalsAreTakenWhereTheyPay) {
+  ParticleFilterOptions o = JumpOptions();
+  ThreadPool pool(2);
+  ParticleFilter f(FreeModel(), o, &pool);
+  ArmQuadraticCost cost(0.05);
+  f.Initialise(Pose::Zero());
+  cost.target.head<kDofsPerArm>().setConstant(0.3);
+  Pose right = Pose::Zero();
+  right.head<kDofsPerArm>().setConstant(0.3);
+  Pose left = Pose::Zero();
+  left.tail<kDofsPerArm>().setConstant(1.0);
+  f.SetSearchProposals({right, left}, {Side::kRight, Side::kLeft});
+  const FilterStepSummary step = f.Step(1, &cost);
+  // The right arm's proposal beats every particle by far more than
+  // min_gain; the left arm's is worse than staying.
+  EXPECT_GE(step.search_gain[0], o.search_min_gain);
+  EXPECT_EQ(step.search_gain[1], 0.0);
+  EXPECT_LT(
+      (f.estimate() - cost.target).head<kDofsPerArm>().cwiseAbs().maxCoeff(),
+      0.05);
+  EXPECT_LT(f.estimate().tail<kDofsPerArm>().cwiseAbs().maxCoeff(), 0.05);
+  // Used once: the next step has none (and no rounds), so gains nothing.
+  const FilterStepSummary next = f.Step(2, &cost);
+  EXPECT_EQ(next.search_gain[0], 0.0);
+  EXPECT_EQ(next.search_gain[1], 0.0);
+  EXPECT_THROW(f.SetSearchProposals({right}, {}), std::invalid_argument);
+}
+
+TEST(ParticleFilter, SearchProposalsAreDroppedBySkippedFrames) {
+  ParticleFilterOptions o = JumpOptions();
+  ThreadPool pool(1);
+  ParticleFilter f(FreeModel(), o, &pool);
+  ArmQuadraticCost cost(0.05);
+  f.Initialise(Pose::Zero());
+  Pose right = Pose::Zero();
+  right.head<kDofsPerArm>().setConstant(0.3);
+  cost.target = right;
+  f.SetSearchProposals({right}, {Side::kRight});
+  f.Step(1, &cost, /*measure=*/false);
+  const FilterStepSummary step = f.Step(2, &cost);
+  EXPECT_EQ(step.search_gain[0], 0.0);
 }
 
 // Check() of `o` throws an InputError whose message names `field`.
