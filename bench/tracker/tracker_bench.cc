@@ -12,9 +12,11 @@
 //                        weighting on T threads, resampling), features
 //                        precomputed; S: with the local search (the
 //                        default, filter.search) or without it (0);
-//   BM_Frame/T           features + filter step: one whole frame in memory,
-//                        the next frame's edges computed during the weighting
-//                        as qmocap-track does.
+//   BM_HandProposals     one frame's hand-colour proposals, one core;
+//   BM_Frame/T           features + hand-colour proposals + filter step: one
+//                        whole frame in memory, the next frame's edges and
+//                        this frame's proposals computed during the
+//                        weighting as qmocap-track does.
 // OpenCV runs single-threaded, as in qmocap-track.
 #include <benchmark/benchmark.h>
 
@@ -28,6 +30,7 @@
 #include "tracker/pf/colour_cost.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
+#include "tracker/pf/hand_proposals.h"
 #include "tracker/pf/likelihood.h"
 #include "tracker/pf/particle_filter.h"
 #include "tracker/pf/rng.h"
@@ -56,8 +59,8 @@ const Fixture& Get() {
   return f;
 }
 
-void SetReferences(const Fixture& f, const ImageFeatures& features,
-                   Likelihood* lik) {
+template <typename T>
+void SetReferences(const Fixture& f, const ImageFeatures& features, T* lik) {
   const Kinematics kin = ForwardKinematics(f.model, testing::TestMotion(0));
   for (Side s : kSides) {
     lik->SetReference(
@@ -155,6 +158,30 @@ void BM_ChamferDt(benchmark::State& state) {
 }
 BENCHMARK(BM_ChamferDt)->ArgsProduct({{0, 1}, {0, 1}});
 
+// The hand-colour proposals of one frame (score maps, peaks, inverse
+// kinematics) from an estimate 0.4 rad off on every DOF, one core.
+void BM_HandProposals(benchmark::State& state) {
+  const Fixture& f = Get();
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  fx.Compute(f.frames[0], &features, nullptr);
+  HandProposer proposer(f.model, f.camera, f.config.proposals);
+  SetReferences(f, features, &proposer);
+  fx.Compute(f.frames[1], &features, nullptr);
+  Pose from = testing::TestMotion(1);
+  from.array() -= 0.4;
+  from = f.model.Clamp(from);
+  std::vector<Pose> poses;
+  std::vector<Side> sides;
+  for (auto _ : state) {
+    proposer.Propose(features.bins, features.colour_bins, features.colour_soft,
+                     from, &poses, &sides);
+    benchmark::DoNotOptimize(poses.data());
+  }
+  state.counters["poses"] = static_cast<double>(poses.size());
+}
+BENCHMARK(BM_HandProposals)->Unit(benchmark::kMillisecond);
+
 void BM_FilterStep(benchmark::State& state) {
   const Fixture& f = Get();
   const int threads = static_cast<int>(state.range(0));
@@ -191,6 +218,10 @@ void BM_Frame(benchmark::State& state) {
   SetReferences(f, features, &lik);
   ParticleFilter filter(f.model, f.config.filter, &pool);
   filter.Initialise(testing::TestMotion(0));
+  HandProposer proposer(f.model, f.camera, f.config.proposals);
+  SetReferences(f, features, &proposer);
+  std::vector<Pose> poses;
+  std::vector<Side> sides;
   // As Track runs: each frame's edges during the previous frame's weighting.
   ImageFeatures ahead;
   fx.ComputeEdges(f.frames[1], &ahead, &pool);
@@ -199,9 +230,13 @@ void BM_Frame(benchmark::State& state) {
     std::swap(features, ahead);
     fx.ComputeDistances(&features, &pool);
     lik.SetFrame(&features, f.model.rest_pose);
+    const Pose from = filter.estimate();
     const std::function<void()> next = [&] {
       fx.ComputeEdges(f.frames[(k + 1) % f.frames.size()], &ahead, nullptr);
+      proposer.Propose(features.bins, features.colour_bins,
+                       features.colour_soft, from, &poses, &sides);
     };
+    filter.SetSearchProposalsFrom(&poses, &sides);
     filter.Step(k++, &lik, true, &next);
   }
   state.counters["fps"] = benchmark::Counter(

@@ -29,6 +29,13 @@ filter:                   # section IV, eq. (11)
     scale: 4.0            # their spread, times the process noise (halved after a round that finds nothing)
     min_gain: 2.0         # an arm takes the search's pose only if it costs this much less than its best particle
     share: 0.05           # the share of particles, ranked worst by that arm, that take it
+    hand_proposals:       # beyond-paper: candidates from the hands' colour, weighed before the rounds
+      enabled: true
+      peaks: 2            # colour peaks proposed per arm and frame
+      ratio_cap: 8.0      # cap on a pixel's reference / frame colour-probability ratio
+      min_score: 1.0      # least mean capped ratio over a hand-sized window for a peak
+      step_px: 2          # sampling step of the score map, pixels
+      skip_hand_fraction: 0.5   # no peak within this many hand lengths of an estimated hand
 
 features:                 # sections IV-A and IV-C
   blur_sigma_px: 1.0

@@ -9,18 +9,20 @@
 # moves each figure), last after fixed-lag smoothing of the estimate
 # (filter.smoothing_lag 4) became the default, then again after the
 # stabilisation of the shoulder rotations (prior.lambda2 1 towards the initial
-# pose, docs/tracker.md) did, and again after the local search (filter.search,
-# docs/tracker.md) did; it changes fast_blur and mocap_cmu_131 only, the other
-# eight bit for bit. Each bound is the smaller (for PCK3D the larger) of its
-# earlier value and the margin rule below applied to these figures, so no
-# bound rose (none fell either this time):
+# pose, docs/tracker.md) did, again after the local search (filter.search,
+# docs/tracker.md) did, and again after its hand-colour proposals
+# (filter.search.hand_proposals) did; each of the last two changes fast_blur
+# and mocap_cmu_131 only, the other eight bit for bit. Each bound is the
+# smaller (for PCK3D the larger) of its earlier value and the margin rule below
+# applied to these figures, so no bound rose (mocap_cmu_131's MPJPE bound fell
+# with the proposals, 228 -> 223 mm):
 #
 #   scene                   MAE deg (s1/s2/s3)    MPJPE mm (s1/s2/s3)   PCK3D (min)  lost (max)
 #   arms_crossing           7.42/ 7.02/ 7.55        70.3/  66.4/  71.1     0.416        0.033
 #   distractor              1.97/ 2.08/ 2.05        16.7/  16.2/  16.3     0.943        0.000
-#   fast_blur              17.15/19.91/18.85       226.6/ 250.4/ 239.8     0.210        0.987
+#   fast_blur              17.81/18.38/19.58       231.3/ 236.7/ 249.9     0.201        0.947
 #   low_light_noise         2.03/ 2.19/ 2.31        13.6/  14.6/  13.8     0.987        0.000
-#   mocap_cmu_131          13.19/12.73/11.84       183.0/ 175.1/ 168.3     0.124        0.933
+#   mocap_cmu_131          12.58/12.51/13.52       178.2/ 167.6/ 175.7     0.109        0.893
 #   one_arm_clutter         1.47/ 1.71/ 1.72        13.8/  13.5/  13.7     0.956        0.000
 #   one_arm_plain           1.39/ 1.40/ 1.31        13.7/  13.1/  12.9     0.967        0.000
 #   reach_out_of_plane      2.24/ 1.92/ 3.33        13.7/  13.0/  18.1     0.913        0.000
@@ -45,7 +47,7 @@ per_scene:
   low_light_noise:
     {mae_deg: {max: 2.9}, mpjpe_mm: {max: 19}, pck3d: {min: 0.88}, lost_fraction: {max: 0.10}}
   mocap_cmu_131:
-    {mae_deg: {max: 16.5}, mpjpe_mm: {max: 228}, lost_fraction: {max: 1.00}}
+    {mae_deg: {max: 16.5}, mpjpe_mm: {max: 223}, lost_fraction: {max: 1.00}}
   one_arm_clutter:
     {mae_deg: {max: 2.2}, mpjpe_mm: {max: 18}, pck3d: {min: 0.86}, lost_fraction: {max: 0.10}}
   one_arm_plain:

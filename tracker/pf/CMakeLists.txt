@@ -7,6 +7,7 @@ qmocap_library(tracker
     depth_flip.cc
     edge_cost.cc
     features.cc
+    hand_proposals.cc
     input.cc
     lens.cc
     likelihood.cc

@@ -97,6 +97,7 @@ void TrackerConfig::Check(const std::string& source) const {
   filter.Check(source);
   features.Check(source);
   likelihood.Check(source);
+  proposals.Check(source);
 }
 
 TrackerConfig LoadTrackerConfig(const std::string& path) {
@@ -148,6 +149,18 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
       c.filter.search_min_gain =
           search.Double("min_gain", c.filter.search_min_gain);
       c.filter.search_share = search.Double("share", c.filter.search_share);
+      {
+        YamlMap hp = search.Map("hand_proposals");
+        HandProposalOptions& o = c.proposals;
+        o.enabled = hp.Bool("enabled", o.enabled);
+        o.peaks = hp.Int("peaks", o.peaks);
+        o.ratio_cap = hp.Double("ratio_cap", o.ratio_cap);
+        o.min_score = hp.Double("min_score", o.min_score);
+        o.step_px = hp.Int("step_px", o.step_px);
+        o.skip_hand_fraction =
+            hp.Double("skip_hand_fraction", o.skip_hand_fraction);
+        hp.CheckNoUnknownKeys();
+      }
       search.CheckNoUnknownKeys();
     }
     m.CheckNoUnknownKeys();
@@ -288,7 +301,14 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
           {"candidates", c.filter.search_candidates},
           {"scale", c.filter.search_scale},
           {"min_gain", c.filter.search_min_gain},
-          {"share", c.filter.search_share}}}}},
+          {"share", c.filter.search_share},
+          {"hand_proposals",
+           {{"enabled", c.proposals.enabled},
+            {"peaks", c.proposals.peaks},
+            {"ratio_cap", c.proposals.ratio_cap},
+            {"min_score", c.proposals.min_score},
+            {"step_px", c.proposals.step_px},
+            {"skip_hand_fraction", c.proposals.skip_hand_fraction}}}}}}},
       {"features",
        {{"blur_sigma_px", f.blur_sigma_px},
         {"canny_low", f.canny_low},

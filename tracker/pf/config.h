@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tracker/pf/features.h"
+#include "tracker/pf/hand_proposals.h"
 #include "tracker/pf/likelihood.h"
 #include "tracker/pf/particle_filter.h"
 
@@ -16,6 +17,9 @@ struct TrackerConfig {
   ParticleFilterOptions filter;  // filter.particles, filter.seed included
   FeatureOptions features;
   LikelihoodOptions likelihood;
+  // filter.search.hand_proposals: candidates of the local search from the
+  // hands' colour (hand_proposals.h).
+  HandProposalOptions proposals;
 
   // The defaults of the shipped configuration.
   static TrackerConfig Defaults();

@@ -17,6 +17,7 @@
 #include "tracker/model/version.h"
 #include "tracker/pf/colour_cost.h"
 #include "tracker/pf/features.h"
+#include "tracker/pf/hand_proposals.h"
 #include "tracker/pf/likelihood.h"
 #include "tracker/pf/outputs.h"
 #include "tracker/pf/particle_filter.h"
@@ -102,6 +103,10 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
   ParticleFilter filter(model, config.filter, &pool);
   filter.SetCameraCentre(camera.CentreInWorld());
   filter.Initialise(setup->initial);
+  HandProposer proposer(model, camera, config.proposals);
+  proposer.SetInitialPose(filter.estimate());
+  std::vector<Pose> proposal_poses;
+  std::vector<Side> proposal_sides;
 
   std::unique_ptr<OverlayWriter> overlay;
   if (!options.overlay_dir.empty()) {
@@ -180,7 +185,10 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       const int i = static_cast<int>(s);
       const std::optional<ColourHistogram>& ref =
           refs[i] ? refs[i] : refs[1 - i];
-      if (ref && ref->count > 0) likelihood.SetReference(s, *ref);
+      if (ref && ref->count > 0) {
+        likelihood.SetReference(s, *ref);
+        proposer.SetReference(s, *ref);
+      }
       summary.extension_allowance[i] =
           ExtensionAllowance(config.likelihood.prior, setup->initial, s);
       likelihood.SetExtensionAllowance(s, summary.extension_allowance[i]);
@@ -295,7 +303,28 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
           &features,
           StabilisationTarget(config.likelihood.prior, setup->initial,
                               model.rest_pose, filter.estimate()));
-      step = filter.Step(k, &likelihood, true, &look_ahead);
+      // The local search's candidates from the hands' colour
+      // (hand_proposals.h; they need the colour references), found on one
+      // worker during the weighting after the look-ahead: they read only
+      // this frame's colour bins and the last estimate, and the search that
+      // uses them starts after the weighting.
+      const bool propose =
+          config.proposals.enabled && config.likelihood.use_colour;
+      const Pose from = filter.estimate();
+      const std::function<void()> alongside = [&] {
+        look_ahead();
+        if (!propose) return;
+        const Clock::time_point tp = Clock::now();
+        proposer.Propose(features.bins, features.colour_bins,
+                         features.colour_soft, from, &proposal_poses,
+                         &proposal_sides);
+        stat.proposals = static_cast<int>(proposal_poses.size());
+        stat.proposals_ms = MsSince(tp);
+      };
+      if (propose) {
+        filter.SetSearchProposalsFrom(&proposal_poses, &proposal_sides);
+      }
+      step = filter.Step(k, &likelihood, true, &alongside);
     }
     stat.weighting_ms = step.weighting_ms;
     stat.resampling_ms = step.resampling_ms;
@@ -367,7 +396,9 @@ nlohmann::json RunJson(const TrackSummary& summary,
                        const std::string& input) {
   using nlohmann::json;
   json per_frame = json::array();
-  const bool search = options.config.filter.search_rounds > 0;
+  const bool proposals =
+      options.config.proposals.enabled && options.config.likelihood.use_colour;
+  const bool search = options.config.filter.search_rounds > 0 || proposals;
   for (const FrameStat& s : summary.frames) {
     json frame = {{"frame", s.frame},
                   {"ms", s.ms},
@@ -379,6 +410,10 @@ nlohmann::json RunJson(const TrackSummary& summary,
                   {"min_cost", s.min_cost},
                   {"skipped", s.skipped}};
     if (search) frame["search_gain"] = {s.search_gain[0], s.search_gain[1]};
+    if (proposals) {
+      frame["proposals"] = s.proposals;
+      frame["proposals_ms"] = s.proposals_ms;
+    }
     per_frame.push_back(std::move(frame));
   }
   json rects = json::object();

@@ -95,6 +95,9 @@ struct FrameStat {
   double ess = 0.0;
   double min_cost = 0.0;
   std::array<double, 2> search_gain{};  // FilterStepSummary::search_gain
+  // The hand-colour proposals handed to the search, and their time.
+  int proposals = 0;
+  double proposals_ms = 0.0;
   bool skipped = false;
 };
 

@@ -12,6 +12,7 @@ qmocap_test(tracker pf
   SOURCES
     particle_filter_test.cc
     depth_flip_test.cc
+    hand_proposals_test.cc
     chamfer_test.cc
     cost_terms_test.cc
     tracker_test.cc

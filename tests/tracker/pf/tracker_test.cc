@@ -507,8 +507,11 @@ TEST_F(TrackCommand, WritesEstimateAndRunJson) {
   EXPECT_EQ(j["particles"], 40);
   EXPECT_EQ(j["per_frame"].size(), 6u);
   EXPECT_TRUE(j["per_frame"][1].contains("ess"));
-  // The local search is on by default: its gains per arm.
+  // The local search is on by default: its gains per arm, and the number of
+  // hand-colour proposals it weighed.
   EXPECT_EQ(j["per_frame"][1]["search_gain"].size(), 2u);
+  EXPECT_GE(j["per_frame"][1]["proposals"].get<int>(), 0);
+  EXPECT_GE(j["per_frame"][1]["proposals_ms"].get<double>(), 0.0);
   for (const char* key :
        {"features_ms", "weighting_ms", "resampling_ms", "lookahead_ms"}) {
     EXPECT_TRUE(j["timing"].contains(key)) << key;
@@ -1467,6 +1470,23 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
                           "filter.search.share");
   ExpectConfigErrorNaming(dir, "filter: {search: {rounds: -1}}\n",
                           "filter.search.rounds");
+  EXPECT_TRUE(d.proposals.enabled);
+  std::ofstream(dir / "proposals.yaml")
+      << "filter: {search: {hand_proposals: {enabled: false, peaks: 3, "
+         "ratio_cap: 4, min_score: 2, step_px: 3, skip_hand_fraction: 1}}}\n";
+  const TrackerConfig hp = LoadTrackerConfig((dir / "proposals.yaml").string());
+  EXPECT_FALSE(hp.proposals.enabled);
+  EXPECT_EQ(hp.proposals.peaks, 3);
+  EXPECT_EQ(hp.proposals.ratio_cap, 4.0);
+  EXPECT_EQ(hp.proposals.min_score, 2.0);
+  EXPECT_EQ(hp.proposals.step_px, 3);
+  EXPECT_EQ(hp.proposals.skip_hand_fraction, 1.0);
+  EXPECT_EQ(ConfigToJson(hp)["filter"]["search"]["hand_proposals"]["peaks"], 3);
+  ExpectConfigErrorNaming(
+      dir, "filter: {search: {hand_proposals: {peak: 1}}}\n", "peak");
+  ExpectConfigErrorNaming(
+      dir, "filter: {search: {hand_proposals: {min_score: 9}}}\n",
+      "filter.search.hand_proposals.min_score");
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,248 @@
+// Tests of the hand-colour proposals (hand_proposals.h).
+#include "tracker/pf/hand_proposals.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "tests/tracker/pf/test_scene.h"
+#include "tracker/model/error.h"
+#include "tracker/model/kinematics.h"
+#include "tracker/pf/colour_cost.h"
+#include "tracker/pf/features.h"
+
+namespace qmocap::pf {
+namespace {
+
+Eigen::Vector3d HandCentreByKinematics(const Model& model, const Pose& pose,
+                                       Side side) {
+  const Kinematics kin = ForwardKinematics(model, pose);
+  const double half = 0.5 * model.arms[static_cast<int>(side)].hand.length;
+  return kin.world_from_part[Index(Hand(side))] *
+         Eigen::Vector3d(0.0, 0.0, half);
+}
+
+TEST(HandCentre, MatchesTheKinematicChain) {
+  Model model;
+  model.arms[1].hand.length = 0.15;  // the arms may differ
+  for (int k = 0; k < 40; k += 3) {
+    const Pose pose = 1.7 * testing::TestMotion(k);
+    for (Side s : kSides) {
+      const Eigen::Vector3d a =
+          HandCentre(model, s, pose.segment<kDofsPerArm>(FirstDof(s)));
+      EXPECT_LT((a - HandCentreByKinematics(model, pose, s)).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(ArmForHandPixel, PutsTheHandOnTheTarget) {
+  const Model model;
+  const Camera camera = Camera::Default(640, 480);
+  for (int k = 0; k < 60; k += 7) {
+    const Pose truth = testing::TestMotion(k);
+    const Pose start = testing::TestMotion(k + 20);
+    for (Side s : kSides) {
+      const int d = FirstDof(s);
+      const auto target =
+          camera.Project(HandCentre(model, s, truth.segment<4>(d)));
+      ASSERT_TRUE(target);
+      const auto x =
+          ArmForHandPixel(model, camera, s, start.segment<4>(d), *target);
+      ASSERT_TRUE(x) << "frame " << k;
+      const auto uv = camera.Project(HandCentre(model, s, *x));
+      EXPECT_LT((*uv - *target).norm(), 2.0);
+      for (int j = 0; j < 4; ++j) {
+        EXPECT_GE((*x)[j], model.limits[d + j].min);
+        EXPECT_LE((*x)[j], model.limits[d + j].max);
+      }
+    }
+  }
+}
+
+TEST(ArmForHandPixel, KeepsFixedDofsAndGivesUpOutOfReach) {
+  Model model;
+  model.fixed[FirstDof(Side::kRight) + 2] = true;  // rotation
+  const Camera camera = Camera::Default(640, 480);
+  const Pose truth = testing::TestMotion(3);
+  Pose start = testing::TestMotion(25);
+  start[2] = truth[2];
+  const auto target =
+      camera.Project(HandCentre(model, Side::kRight, truth.head<4>()));
+  const auto x =
+      ArmForHandPixel(model, camera, Side::kRight, start.head<4>(), *target);
+  ASSERT_TRUE(x);
+  EXPECT_EQ((*x)[2], start[2]);
+  // A pixel on the far side of the image, beyond the right arm's reach.
+  EXPECT_FALSE(ArmForHandPixel(model, camera, Side::kRight, start.head<4>(),
+                               Eigen::Vector2d(639.0, 0.0)));
+}
+
+struct Scene {
+  Model model;
+  Camera camera = Camera::Default(640, 480);
+  cv::Mat bins;
+  std::array<ColourHistogram, 2> reference;
+  FeatureOptions features;
+};
+
+// The test scene at `pose` over clutter, its colour bins and the hands'
+// references taken where `pose` puts them.
+Scene MakeScene(const Pose& pose, int colour_bins = 4) {
+  Scene s;
+  s.features.colour_bins = colour_bins;
+  const cv::Mat frame = testing::RenderScene(
+      s.model, s.camera, pose,
+      testing::Background(s.camera.width, s.camera.height, true, 7));
+  FeatureExtractor fx(s.features);
+  ImageFeatures f;
+  fx.Compute(frame, &f, nullptr);
+  s.bins = f.bins.clone();
+  const Kinematics kin = ForwardKinematics(s.model, pose);
+  for (Side side : kSides) {
+    s.reference[static_cast<int>(side)] = HistogramOfRect(
+        f.bins, f.colour_bins, HandRectFromPose(s.model, kin, s.camera, side));
+  }
+  return s;
+}
+
+class HandProposerBins : public ::testing::TestWithParam<int> {};
+
+// 4 bins (the default, a table of colours) and 32 (one product per cell).
+INSTANTIATE_TEST_SUITE_P(Bins, HandProposerBins, ::testing::Values(4, 32));
+
+TEST_P(HandProposerBins, FindsTheHandsAndProposesPosesThatReachThem) {
+  const Pose truth = testing::TestMotion(10);
+  const Scene scene = MakeScene(truth, GetParam());
+  HandProposer proposer(scene.model, scene.camera, {});
+  for (Side s : kSides) {
+    proposer.SetReference(s, scene.reference[static_cast<int>(s)]);
+  }
+  // The estimate lags far behind: both arms 0.5 rad off on every DOF.
+  Pose from = truth;
+  from.array() -= 0.5;
+  from = scene.model.Clamp(from);
+  std::vector<Pose> poses;
+  std::vector<Side> sides;
+  proposer.Propose(scene.bins, scene.features.colour_bins, false, from, &poses,
+                   &sides);
+  ASSERT_EQ(poses.size(), sides.size());
+  for (Side s : kSides) {
+    const int d = FirstDof(s);
+    const Eigen::Vector2d hand =
+        *scene.camera.Project(HandCentre(scene.model, s, truth.segment<4>(d)));
+    // The hand's length in the image: the peaks find the hand, not its
+    // centre to the pixel (the reference is a square in its middle).
+    const Kinematics kin = ForwardKinematics(scene.model, truth);
+    const double hand_px =
+        (*scene.camera.Project(kin.arms[static_cast<int>(s)].hand_tip) -
+         *scene.camera.Project(kin.arms[static_cast<int>(s)].wrist))
+            .norm();
+    ASSERT_GT(hand_px, 20.0);
+    // A peak on the hand.
+    const std::vector<ColourPeak>& peaks = proposer.peaks(s);
+    ASSERT_FALSE(peaks.empty());
+    double nearest_peak = 1e9;
+    for (const ColourPeak& p : peaks) {
+      nearest_peak = std::min(nearest_peak, (p.px - hand).norm());
+    }
+    EXPECT_LT(nearest_peak, 0.5 * hand_px);
+    // A proposal whose hand is there, moving only this arm.
+    double nearest_pose = 1e9;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      if (sides[i] != s) continue;
+      const int other =
+          FirstDof(s == Side::kRight ? Side::kLeft : Side::kRight);
+      EXPECT_EQ(poses[i].segment<4>(other), from.segment<4>(other));
+      const Eigen::Vector2d uv = *scene.camera.Project(
+          HandCentre(scene.model, s, poses[i].segment<4>(d)));
+      nearest_pose = std::min(nearest_pose, (uv - hand).norm());
+    }
+    EXPECT_LT(nearest_pose, 0.5 * hand_px + 2.0);
+  }
+}
+
+TEST(HandProposer, ProposesNothingWhereTheEstimateAlreadyIs) {
+  const Pose truth = testing::TestMotion(10);
+  const Scene scene = MakeScene(truth);
+  HandProposalOptions o;
+  o.peaks = 1;
+  HandProposer proposer(scene.model, scene.camera, o);
+  for (Side s : kSides) {
+    proposer.SetReference(s, scene.reference[static_cast<int>(s)]);
+  }
+  std::vector<Pose> poses;
+  std::vector<Side> sides;
+  proposer.Propose(scene.bins, scene.features.colour_bins, false, truth, &poses,
+                   &sides);
+  // Each arm's best peak is its own hand, where the estimate already is.
+  for (Side s : kSides) {
+    const int d = FirstDof(s);
+    const Eigen::Vector2d hand =
+        *scene.camera.Project(HandCentre(scene.model, s, truth.segment<4>(d)));
+    ASSERT_FALSE(proposer.peaks(s).empty());
+    EXPECT_LT((proposer.peaks(s)[0].px - hand).norm(), 6.0);
+  }
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const int d = FirstDof(sides[i]);
+    const Eigen::Vector2d uv = *scene.camera.Project(
+        HandCentre(scene.model, sides[i], poses[i].segment<4>(d)));
+    const Eigen::Vector2d hand = *scene.camera.Project(
+        HandCentre(scene.model, sides[i], truth.segment<4>(d)));
+    EXPECT_GT((uv - hand).norm(), 6.0);
+  }
+  // Without references, disabled, or with fixed arms: nothing.
+  HandProposer bare(scene.model, scene.camera, o);
+  bare.Propose(scene.bins, scene.features.colour_bins, false, truth, &poses,
+               &sides);
+  EXPECT_TRUE(poses.empty());
+  Model fixed = scene.model;
+  fixed.fixed.fill(true);
+  HandProposer still(fixed, scene.camera, o);
+  o.enabled = false;
+  HandProposer off(scene.model, scene.camera, o);
+  for (Side s : kSides) {
+    still.SetReference(s, scene.reference[static_cast<int>(s)]);
+    off.SetReference(s, scene.reference[static_cast<int>(s)]);
+  }
+  Pose away = truth;
+  away.array() -= 0.5;
+  still.Propose(scene.bins, scene.features.colour_bins, false, away, &poses,
+                &sides);
+  EXPECT_TRUE(poses.empty());
+  off.Propose(scene.bins, scene.features.colour_bins, false, away, &poses,
+              &sides);
+  EXPECT_TRUE(poses.empty());
+  EXPECT_TRUE(sides.empty());
+}
+
+TEST(HandProposalOptions, CheckNamesTheField) {
+  const auto rejected = [](HandProposalOptions o, const std::string& field) {
+    try {
+      o.Check("t.yaml");
+      ADD_FAILURE() << field << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field);
+      EXPECT_EQ(e.file(), "t.yaml");
+    }
+  };
+  HandProposalOptions o;
+  o.peaks = -1;
+  rejected(o, "filter.search.hand_proposals.peaks");
+  o = {};
+  o.min_score = 0.0;
+  rejected(o, "filter.search.hand_proposals.min_score");
+  o = {};
+  o.min_score = std::nan("");
+  rejected(o, "filter.search.hand_proposals.min_score");
+  o = {};
+  o.step_px = 0;
+  rejected(o, "filter.search.hand_proposals.step_px");
+  o = {};
+  o.skip_hand_fraction = -1.0;
+  rejected(o, "filter.search.hand_proposals.skip_hand_fraction");
+  EXPECT_NO_THROW(HandProposalOptions{}.Check());
+}
+
+}  // namespace
+}  // namespace qmocap::pf
