@@ -23,17 +23,20 @@
 //      monocular trackers) each give one pose per start: the
 //      arm's joint angles that put the hand's centre on the peak, by
 //      Levenberg-Marquardt on the reprojection error with a weak pull
-//      towards the start (the estimate's arm, then the same with the elbow
-//      nearly straight and bent, then the initial pose's arm), within the
-//      joint limits.
+//      towards the start, within the joint limits. Five starts: the
+//      estimate's arm turning its forearm about the elbow (a stiff pull on
+//      the upper arm) and moving as a whole; the estimate's arm with the
+//      elbow nearly straight (forearm turning) and bent (as a whole), for
+//      other depths of the hand; the initial pose's arm. Solutions within
+//      0.05 rad of each other on every DOF count once.
 // The poses are candidates of the filter's local search (particle_filter.h,
 // SetSearchProposals): they are weighed by the whole cost like every other
 // candidate and are taken only where they beat the best particle by the
 // search's min_gain, so a colour blob in the clutter that does not look like
 // an arm changes nothing.
 //
-// Deterministic; reads only the frame's colour bins, the camera, the model
-// and the reference histograms.
+// Deterministic; reads only the frame's colour bins, the camera, the model,
+// the reference histograms, the initial pose and the last estimate.
 #ifndef QMOCAP_TRACKER_PF_HAND_PROPOSALS_H_
 #define QMOCAP_TRACKER_PF_HAND_PROPOSALS_H_
 

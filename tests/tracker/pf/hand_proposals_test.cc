@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/tracker/pf/test_scene.h"
@@ -88,9 +89,10 @@ struct Scene {
 
 // The test scene at `pose` over clutter, its colour bins and the hands'
 // references taken where `pose` puts them.
-Scene MakeScene(const Pose& pose, int colour_bins = 4) {
+Scene MakeScene(const Pose& pose, int colour_bins = 4, bool soft = false) {
   Scene s;
   s.features.colour_bins = colour_bins;
+  s.features.colour_soft = soft;
   const cv::Mat frame = testing::RenderScene(
       s.model, s.camera, pose,
       testing::Background(s.camera.width, s.camera.height, true, 7));
@@ -101,19 +103,27 @@ Scene MakeScene(const Pose& pose, int colour_bins = 4) {
   const Kinematics kin = ForwardKinematics(s.model, pose);
   for (Side side : kSides) {
     s.reference[static_cast<int>(side)] = HistogramOfRect(
-        f.bins, f.colour_bins, HandRectFromPose(s.model, kin, s.camera, side));
+        f.bins, f.colour_bins, HandRectFromPose(s.model, kin, s.camera, side),
+        f.colour_soft);
   }
   return s;
 }
 
-class HandProposerBins : public ::testing::TestWithParam<int> {};
+// (colour bins, soft binning): 4 bins (the default, a table of colours), 32
+// (one product per cell), and 4 soft bins (the bins image holds the channel
+// values).
+class HandProposerBins : public ::testing::TestWithParam<std::pair<int, bool>> {
+};
 
-// 4 bins (the default, a table of colours) and 32 (one product per cell).
-INSTANTIATE_TEST_SUITE_P(Bins, HandProposerBins, ::testing::Values(4, 32));
+INSTANTIATE_TEST_SUITE_P(Bins, HandProposerBins,
+                         ::testing::Values(std::pair(4, false),
+                                           std::pair(32, false),
+                                           std::pair(4, true)));
 
 TEST_P(HandProposerBins, FindsTheHandsAndProposesPosesThatReachThem) {
   const Pose truth = testing::TestMotion(10);
-  const Scene scene = MakeScene(truth, GetParam());
+  const auto [bins, soft] = GetParam();
+  const Scene scene = MakeScene(truth, bins, soft);
   HandProposer proposer(scene.model, scene.camera, {});
   for (Side s : kSides) {
     proposer.SetReference(s, scene.reference[static_cast<int>(s)]);
@@ -124,7 +134,7 @@ TEST_P(HandProposerBins, FindsTheHandsAndProposesPosesThatReachThem) {
   from = scene.model.Clamp(from);
   std::vector<Pose> poses;
   std::vector<Side> sides;
-  proposer.Propose(scene.bins, scene.features.colour_bins, false, from, &poses,
+  proposer.Propose(scene.bins, scene.features.colour_bins, soft, from, &poses,
                    &sides);
   ASSERT_EQ(poses.size(), sides.size());
   for (Side s : kSides) {

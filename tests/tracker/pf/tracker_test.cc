@@ -31,6 +31,7 @@
 #include "tracker/pf/camera_pose.h"
 #include "tracker/pf/config.h"
 #include "tracker/pf/features.h"
+#include "tracker/pf/hand_proposals.h"
 #include "tracker/pf/input.h"
 #include "tracker/pf/lens.h"
 #include "tracker/pf/likelihood.h"
@@ -186,6 +187,53 @@ TEST(Track, FollowsADrawnSequenceAndIsThreadIndependent) {
     EXPECT_EQ(results[0].poses[k], results[1].poses[k]) << "frame " << k;
   }
   EXPECT_LT(MeanAbsDiffDeg(results[0], gt), 8.0);
+  fs::remove_all(dir);
+}
+
+// An arm that jumps further in one frame than the particles and the random
+// search reach: the hand-colour proposals find a pose that costs less and
+// puts the hand where it is.
+TEST(Track, HandColourProposalsReachAJumpTheSearchCannot) {
+  const fs::path dir = TempDir("track_jump");
+  const auto motion = [](int k) {
+    Pose x = testing::TestMotion(0);
+    if (k >= 3) {
+      x[0] += 0.5;  // right shoulder flex
+      x[1] += 0.3;  // abduction
+      x[3] += 0.8;  // elbow
+    }
+    return x;
+  };
+  const Model model;
+  const Camera camera = Camera::Default();
+  testing::WriteTestSequence(dir / "seq", model, camera, 10, true, motion);
+  // Per run (without, with the proposals): the proposals made, the search's
+  // gain on the right arm at the jump, and the right hand's image error
+  // there (px).
+  std::array<int, 2> proposed{};
+  std::array<double, 2> gain{}, hand_px{};
+  for (int on = 0; on < 2; ++on) {
+    TrackSetup setup = SequenceSetup(dir / "seq");
+    TrackRunOptions o;
+    o.config.filter.particles = 200;
+    o.config.filter.smoothing_lag = 0;
+    o.config.proposals.enabled = on == 1;
+    o.threads = 2;
+    o.quiet = true;
+    const TrackSummary s = Track(&setup, o);
+    for (const FrameStat& f : s.frames) proposed[on] += f.proposals;
+    gain[on] = s.frames[3].search_gain[0];
+    const auto hand = [&](const Pose& x) {
+      return *camera.Project(HandCentre(model, Side::kRight, x.head<4>()));
+    };
+    hand_px[on] = (hand(s.estimate.poses[3]) - hand(motion(3))).norm();
+  }
+  EXPECT_EQ(proposed[0], 0);
+  EXPECT_GT(proposed[1], 0);
+  // Measured: gains 7.9 and 11.3, the hand 30.2 and 3.0 px off.
+  EXPECT_GT(gain[1], gain[0] + 1.0);
+  EXPECT_GT(hand_px[0], 15.0);
+  EXPECT_LT(hand_px[1], 6.0);
   fs::remove_all(dir);
 }
 
