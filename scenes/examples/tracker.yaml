@@ -35,6 +35,7 @@ filter:                   # section IV, eq. (11)
       ratio_cap: 8.0      # cap on a pixel's reference / frame colour-probability ratio
       min_score: 1.0      # least mean capped ratio over a hand-sized window for a peak
       step_px: 2          # sampling step of the score map, pixels
+      swivel_rad: 0.0     # each pose also with the elbow swung by this much either way about the shoulder-hand axis (0 = off)
       skip_hand_fraction: 0.5   # no peak within this many hand lengths of an estimated hand
 
 features:                 # sections IV-A and IV-C

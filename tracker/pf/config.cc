@@ -157,6 +157,7 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
         o.ratio_cap = hp.Double("ratio_cap", o.ratio_cap);
         o.min_score = hp.Double("min_score", o.min_score);
         o.step_px = hp.Int("step_px", o.step_px);
+        o.swivel_rad = hp.Double("swivel_rad", o.swivel_rad);
         o.skip_hand_fraction =
             hp.Double("skip_hand_fraction", o.skip_hand_fraction);
         hp.CheckNoUnknownKeys();
@@ -308,6 +309,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
             {"ratio_cap", c.proposals.ratio_cap},
             {"min_score", c.proposals.min_score},
             {"step_px", c.proposals.step_px},
+            {"swivel_rad", c.proposals.swivel_rad},
             {"skip_hand_fraction", c.proposals.skip_hand_fraction}}}}}}},
       {"features",
        {{"blur_sigma_px", f.blur_sigma_px},

@@ -9,6 +9,7 @@
 
 #include "tracker/model/error.h"
 #include "tracker/model/kinematics.h"
+#include "tracker/pf/depth_flip.h"
 
 namespace qmocap::pf {
 namespace {
@@ -57,6 +58,10 @@ void HandProposalOptions::Check(const std::string& source) const {
   if (step_px < 1 || step_px > 16) {
     throw InputError(source, "filter.search.hand_proposals.step_px",
                      "must be in 1..16, got " + std::to_string(step_px));
+  }
+  if (!std::isfinite(swivel_rad) || swivel_rad < 0.0 || swivel_rad > 3.2) {
+    throw InputError(source, "filter.search.hand_proposals.swivel_rad",
+                     "must be in [0, 3.2], got " + std::to_string(swivel_rad));
   }
   if (!std::isfinite(skip_hand_fraction) || skip_hand_fraction < 0.0) {
     throw InputError(source, "filter.search.hand_proposals.skip_hand_fraction",
@@ -393,6 +398,25 @@ void HandProposer::Propose(const cv::Mat& bins, int nbins, bool soft,
         Pose pose = from;
         pose.segment<4>(first) = *x;
         side_poses_[i].push_back(pose);
+        // The same hand with the elbow swung about the shoulder-hand axis:
+        // the one DOF the hand's position leaves free.
+        if (options_.swivel_rad > 0.0) {
+          const Kinematics at = ForwardKinematics(model_, pose);
+          const ArmJoints& j = at.arms[i];
+          const Eigen::Vector3d axis =
+              (HandCentre(model_, side, *x) - j.shoulder).normalized();
+          for (const double angle :
+               {-options_.swivel_rad, options_.swivel_rad}) {
+            const Eigen::AngleAxisd turn(angle, axis);
+            const auto y = ArmInverseKinematics(
+                model_, side, j.shoulder + turn * (j.elbow - j.shoulder),
+                j.shoulder + turn * (j.wrist - j.shoulder), *x);
+            if (!y) continue;
+            Pose swung = pose;
+            swung.segment<4>(first) = *y;
+            side_poses_[i].push_back(swung);
+          }
+        }
       }
     }
   };

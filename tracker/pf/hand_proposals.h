@@ -28,7 +28,10 @@
 //      the upper arm) and moving as a whole; the estimate's arm with the
 //      elbow nearly straight (forearm turning) and bent (as a whole), for
 //      other depths of the hand; the initial pose's arm. Solutions within
-//      0.05 rad of each other on every DOF count once.
+//      0.05 rad of each other on every DOF count once. With `swivel_rad` > 0
+//      each solution also comes with its elbow swung by +-swivel_rad about
+//      the shoulder-hand axis (the hand's position leaves that one DOF free;
+//      depth_flip.h's inverse kinematics gives the angles).
 // The poses are candidates of the filter's local search (particle_filter.h,
 // SetSearchProposals): they are weighed by the whole cost like every other
 // candidate and are taken only where they beat the best particle by the
@@ -64,6 +67,10 @@ struct HandProposalOptions {
   double min_score = 1.0;
   // Sampling step of the score map, pixels.
   int step_px = 2;
+  // Each pose also comes with the elbow swung by -swivel_rad and +swivel_rad
+  // about the shoulder-hand axis (the hand stays; 0 = off, the default:
+  // docs/tracker.md measures 0.5 and 0.3).
+  double swivel_rad = 0.0;
   // Peaks nearer than this many hand lengths (in the image) to a hand of
   // the estimate are not proposed.
   double skip_hand_fraction = 0.5;

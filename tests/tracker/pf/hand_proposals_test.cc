@@ -226,6 +226,43 @@ TEST(HandProposer, ProposesNothingWhereTheEstimateAlreadyIs) {
   EXPECT_TRUE(sides.empty());
 }
 
+// Every pose puts the hand on one of the peaks, the swung ones included
+// (they turn the elbow about the shoulder-hand axis); without the swing
+// there are fewer.
+TEST(HandProposer, SwungPosesKeepTheHandOnItsPeak) {
+  const Pose truth = testing::TestMotion(10);
+  const Scene scene = MakeScene(truth);
+  Pose from = truth;
+  from.array() -= 0.5;
+  from = scene.model.Clamp(from);
+  std::array<std::size_t, 2> count{};
+  for (const double swivel : {0.0, 0.5}) {
+    HandProposalOptions o;
+    o.swivel_rad = swivel;
+    HandProposer proposer(scene.model, scene.camera, o);
+    for (Side s : kSides) {
+      proposer.SetReference(s, scene.reference[static_cast<int>(s)]);
+    }
+    std::vector<Pose> poses;
+    std::vector<Side> sides;
+    proposer.Propose(scene.bins, scene.features.colour_bins, false, from,
+                     &poses, &sides);
+    count[swivel > 0.0 ? 1 : 0] = poses.size();
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const Side s = sides[i];
+      const Eigen::Vector2d uv = *scene.camera.Project(
+          HandCentre(scene.model, s, poses[i].segment<4>(FirstDof(s))));
+      double nearest = 1e9;
+      for (const ColourPeak& p : proposer.peaks(s)) {
+        nearest = std::min(nearest, (p.px - uv).norm());
+      }
+      EXPECT_LT(nearest, 2.5) << "pose " << i;
+    }
+  }
+  EXPECT_GT(count[0], 0u);
+  EXPECT_GT(count[1], count[0]);
+}
+
 TEST(HandProposalOptions, CheckNamesTheField) {
   const auto rejected = [](HandProposalOptions o, const std::string& field) {
     try {
@@ -248,6 +285,9 @@ TEST(HandProposalOptions, CheckNamesTheField) {
   o = {};
   o.step_px = 0;
   rejected(o, "filter.search.hand_proposals.step_px");
+  o = {};
+  o.swivel_rad = -0.1;
+  rejected(o, "filter.search.hand_proposals.swivel_rad");
   o = {};
   o.skip_hand_fraction = -1.0;
   rejected(o, "filter.search.hand_proposals.skip_hand_fraction");

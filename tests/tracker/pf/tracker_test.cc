@@ -1521,13 +1521,15 @@ TEST(Config, ShippedExampleLoadsAndTyposAreRejected) {
   EXPECT_TRUE(d.proposals.enabled);
   std::ofstream(dir / "proposals.yaml")
       << "filter: {search: {hand_proposals: {enabled: false, peaks: 3, "
-         "ratio_cap: 4, min_score: 2, step_px: 3, skip_hand_fraction: 1}}}\n";
+         "ratio_cap: 4, min_score: 2, step_px: 3, swivel_rad: 0.25, "
+         "skip_hand_fraction: 1}}}\n";
   const TrackerConfig hp = LoadTrackerConfig((dir / "proposals.yaml").string());
   EXPECT_FALSE(hp.proposals.enabled);
   EXPECT_EQ(hp.proposals.peaks, 3);
   EXPECT_EQ(hp.proposals.ratio_cap, 4.0);
   EXPECT_EQ(hp.proposals.min_score, 2.0);
   EXPECT_EQ(hp.proposals.step_px, 3);
+  EXPECT_EQ(hp.proposals.swivel_rad, 0.25);
   EXPECT_EQ(hp.proposals.skip_hand_fraction, 1.0);
   EXPECT_EQ(ConfigToJson(hp)["filter"]["search"]["hand_proposals"]["peaks"], 3);
   ExpectConfigErrorNaming(
