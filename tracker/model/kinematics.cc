@@ -42,18 +42,33 @@ Eigen::Isometry3d WorldFromHead(const Model& model) {
   return Make(r, Eigen::Vector3d(0.0, model.torso.top + model.head.neck, 0.0));
 }
 
+ArmRotations ArmLinkRotations(Side side, const Eigen::Vector4d& angles) {
+  const double s = side == Side::kRight ? -1.0 : 1.0;
+  ArmRotations r;
+  r.upper = Rx(-angles[0]) * Rz(s * angles[1]) * Ry(-s * angles[2]);
+  r.fore = r.upper * Rx(-angles[3]);
+  return r;
+}
+
+Eigen::Vector3d HandCentre(const Model& model, Side side,
+                           const Eigen::Vector4d& angles) {
+  const ArmDims& arm = model.arms[static_cast<int>(side)];
+  const ArmRotations r = ArmLinkRotations(side, angles);
+  const Eigen::Vector3d down = -Eigen::Vector3d::UnitY();
+  return model.ShoulderInWorld(side) + r.upper * (arm.upper_arm.length * down) +
+         r.fore * ((arm.forearm.length + 0.5 * arm.hand.length) * down);
+}
+
 void ForwardKinematics(const Model& model, const Pose& pose, Kinematics* out) {
   out->world_from_part[Index(PartId::kTorso)] = WorldFromTorso(model);
   out->world_from_part[Index(PartId::kHead)] = WorldFromHead(model);
   for (Side side : kSides) {
-    const int d = FirstDof(side);
-    const double s = side == Side::kRight ? -1.0 : 1.0;
     const ArmDims& arm = model.arms[static_cast<int>(side)];
     const Eigen::Vector3d shoulder = model.ShoulderInWorld(side);
-
-    const Eigen::Matrix3d r_upper =
-        Rx(-pose[d + 0]) * Rz(s * pose[d + 1]) * Ry(-s * pose[d + 2]);
-    const Eigen::Matrix3d r_fore = r_upper * Rx(-pose[d + 3]);
+    const ArmRotations r =
+        ArmLinkRotations(side, pose.segment<kDofsPerArm>(FirstDof(side)));
+    const Eigen::Matrix3d& r_upper = r.upper;
+    const Eigen::Matrix3d& r_fore = r.fore;
     const Eigen::Vector3d down = -Eigen::Vector3d::UnitY();
     const Eigen::Vector3d elbow =
         shoulder + r_upper * (arm.upper_arm.length * down);

@@ -45,6 +45,19 @@ struct Kinematics {
 };
 
 void ForwardKinematics(const Model& model, const Pose& pose, Kinematics* out);
+
+// One arm's link rotations at its angles (flex, abd, rot, elbow):
+// world_from_upper_link and world_from_fore_link of the chain above.
+struct ArmRotations {
+  Eigen::Matrix3d upper;
+  Eigen::Matrix3d fore;
+};
+ArmRotations ArmLinkRotations(Side side, const Eigen::Vector4d& angles);
+
+// The centre of arm `side`'s hand (the middle of its axis) at the arm's
+// angles, without the rest of the model.
+Eigen::Vector3d HandCentre(const Model& model, Side side,
+                           const Eigen::Vector4d& angles);
 Kinematics ForwardKinematics(const Model& model, const Pose& pose);
 
 // world_from_part of the torso and head, which do not depend on the pose.

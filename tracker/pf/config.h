@@ -21,6 +21,12 @@ struct TrackerConfig {
   // hands' colour (hand_proposals.h).
   HandProposalOptions proposals;
 
+  // Whether the hand-colour proposals run: enabled, and with the colour
+  // term that gives them their references.
+  bool HandProposalsOn() const {
+    return proposals.enabled && likelihood.use_colour;
+  }
+
   // The defaults of the shipped configuration.
   static TrackerConfig Defaults();
   void Check(const std::string& source = "tracker config") const;

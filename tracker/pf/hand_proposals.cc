@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/model/error.h"
@@ -13,25 +12,6 @@
 
 namespace qmocap::pf {
 namespace {
-
-Eigen::Matrix3d Rot(const Eigen::Vector3d& axis, double angle) {
-  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-}
-
-// HandCentre with the shoulder given.
-Eigen::Vector3d HandCentreFrom(const ArmDims& arm, double s,
-                               const Eigen::Vector3d& shoulder,
-                               const Eigen::Vector4d& x) {
-  const Eigen::Matrix3d r_upper = Rot(Eigen::Vector3d::UnitX(), -x[0]) *
-                                  Rot(Eigen::Vector3d::UnitZ(), s * x[1]) *
-                                  Rot(Eigen::Vector3d::UnitY(), -s * x[2]);
-  const Eigen::Matrix3d r_fore = r_upper * Rot(Eigen::Vector3d::UnitX(), -x[3]);
-  const Eigen::Vector3d down = -Eigen::Vector3d::UnitY();
-  return shoulder + r_upper * (arm.upper_arm.length * down) +
-         r_fore * ((arm.forearm.length + 0.5 * arm.hand.length) * down);
-}
-
-double SideSign(Side side) { return side == Side::kRight ? -1.0 : 1.0; }
 
 // The channel bin of a value of `bins` (ImageFeatures::bins).
 int BinOf(unsigned char v, int nbins, bool soft) {
@@ -70,21 +50,12 @@ void HandProposalOptions::Check(const std::string& source) const {
   }
 }
 
-Eigen::Vector3d HandCentre(const Model& model, Side side,
-                           const Eigen::Vector4d& arm) {
-  return HandCentreFrom(model.arms[static_cast<int>(side)], SideSign(side),
-                        model.ShoulderInWorld(side), arm);
-}
-
 std::optional<Eigen::Vector4d> ArmForHandPixel(const Model& model,
                                                const Camera& camera, Side side,
                                                const Eigen::Vector4d& start,
                                                const Eigen::Vector2d& target_px,
                                                const Eigen::Vector4d& pull_rad,
                                                double tolerance_px) {
-  const ArmDims& dims = model.arms[static_cast<int>(side)];
-  const double s = SideSign(side);
-  const Eigen::Vector3d shoulder = model.ShoulderInWorld(side);
   const int first = FirstDof(side);
   std::array<bool, 4> free{};
   Eigen::Vector4d lo, hi;
@@ -97,7 +68,7 @@ std::optional<Eigen::Vector4d> ArmForHandPixel(const Model& model,
   // Residuals: the image error (2, pixels) and the pull (4).
   using Residual = Eigen::Matrix<double, 6, 1>;
   const auto residual = [&](const Eigen::Vector4d& x, Residual* r) {
-    const auto uv = camera.Project(HandCentreFrom(dims, s, shoulder, x));
+    const auto uv = camera.Project(HandCentre(model, side, x));
     if (!uv) return false;
     r->head<2>() = *uv - target_px;
     r->tail<4>() = w_pull.cwiseProduct(x - start);
@@ -204,15 +175,14 @@ void HandProposer::ScoreMap(int nbins, Side side, int window_cells) {
   // Few bins: one table entry per colour.
   constexpr int kMaxTableBins = 16;
   if (nbins <= kMaxTableBins) {
-    std::vector<float>& table = table_;
-    table.resize(static_cast<std::size_t>(nbins) * nbins * nbins);
+    table_.resize(static_cast<std::size_t>(nbins) * nbins * nbins);
     for (int b0 = 0; b0 < nbins; ++b0) {
       for (int b1 = 0; b1 < nbins; ++b1) {
         for (int b2 = 0; b2 < nbins; ++b2) {
           const unsigned char b[3] = {static_cast<unsigned char>(b0),
                                       static_cast<unsigned char>(b1),
                                       static_cast<unsigned char>(b2)};
-          table[(b0 * nbins + b1) * nbins + b2] = ratio(b);
+          table_[(b0 * nbins + b1) * nbins + b2] = ratio(b);
         }
       }
     }
@@ -221,7 +191,7 @@ void HandProposer::ScoreMap(int nbins, Side side, int window_cells) {
       float* out = ratio_.ptr<float>(gy);
       for (int gx = 0; gx < gw; ++gx) {
         const unsigned char* b = row + 3 * gx;
-        out[gx] = table[(b[0] * nbins + b[1]) * nbins + b[2]];
+        out[gx] = table_[(b[0] * nbins + b[1]) * nbins + b[2]];
       }
     }
   } else {

@@ -84,12 +84,6 @@ struct ColourPeak {
   double score = 0.0;
 };
 
-// The hand centre (the middle of the hand's axis) of arm `side` at the arm's
-// joint angles `arm` (flex, abd, rot, elbow), in world coordinates, by the
-// chain of kinematics.h.
-Eigen::Vector3d HandCentre(const Model& model, Side side,
-                           const Eigen::Vector4d& arm);
-
 // The arm's joint angles, from `start`, that put the hand centre's image on
 // `target_px`: Levenberg-Marquardt on the reprojection error (pixels) plus a
 // pull towards `start` (`pull_rad[j]`: the deviation of DOF j, radians, that

@@ -344,16 +344,15 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost, int frame) {
     dofs(base, g) = dofs(x_[best], g);
   }
   const int candidates = options_.search_candidates;
-  static const std::vector<Pose> kNoPoses;
-  static const std::vector<Side> kNoSides;
-  const std::vector<Pose>& proposal_poses =
-      proposal_poses_from_ != nullptr ? *proposal_poses_from_ : kNoPoses;
-  const std::vector<Side>& proposal_sides =
-      proposal_sides_from_ != nullptr ? *proposal_sides_from_ : kNoSides;
-  if (proposal_poses.size() != proposal_sides.size()) {
+  // Both pointers are set or neither (SetSearchProposalsFrom).
+  const std::vector<Pose>* proposal_poses = proposal_poses_from_;
+  const std::vector<Side>* proposal_sides = proposal_sides_from_;
+  if (proposal_poses != nullptr &&
+      proposal_poses->size() != proposal_sides->size()) {
     throw std::invalid_argument("search proposals: one side per pose");
   }
-  const int proposals = static_cast<int>(proposal_poses.size());
+  const int proposals =
+      proposal_poses != nullptr ? static_cast<int>(proposal_poses->size()) : 0;
   search_pose_.resize(std::max(candidates, proposals));
   search_shared_.resize(search_pose_.size());
   search_arm_.resize(search_pose_.size());
@@ -389,11 +388,11 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost, int frame) {
   // best particle's).
   if (proposals > 0) {
     for (int c = 0; c < proposals; ++c) {
-      Pose p = proposal_poses[c];
+      const Pose& proposal = (*proposal_poses)[c];
+      Pose p = options_.partitioned ? base : proposal;
       if (options_.partitioned) {
-        const int g = static_cast<int>(proposal_sides[c]);
-        p = base;
-        dofs(p, g) = proposal_poses[c].segment(g * group_dofs, group_dofs);
+        const int g = static_cast<int>((*proposal_sides)[c]);
+        dofs(p, g) = proposal.segment(g * group_dofs, group_dofs);
       }
       search_pose_[c] = Reflect(p);
     }
@@ -406,7 +405,7 @@ std::array<double, 2> ParticleFilter::Search(ParticleCost* cost, int frame) {
           }
         },
         nullptr);
-    take_best(proposals, options_.partitioned ? &proposal_sides : nullptr);
+    take_best(proposals, options_.partitioned ? proposal_sides : nullptr);
   }
   DropProposals();
   double scale = options_.search_scale;

@@ -308,8 +308,7 @@ TrackSummary Track(TrackSetup* setup, const TrackRunOptions& options) {
       // worker during the weighting after the look-ahead: they read only
       // this frame's colour bins and the last estimate, and the search that
       // uses them starts after the weighting.
-      const bool propose =
-          config.proposals.enabled && config.likelihood.use_colour;
+      const bool propose = config.HandProposalsOn();
       const Pose from = filter.estimate();
       const std::function<void()> alongside = [&] {
         look_ahead();
@@ -396,8 +395,7 @@ nlohmann::json RunJson(const TrackSummary& summary,
                        const std::string& input) {
   using nlohmann::json;
   json per_frame = json::array();
-  const bool proposals =
-      options.config.proposals.enabled && options.config.likelihood.use_colour;
+  const bool proposals = options.config.HandProposalsOn();
   const bool search = options.config.filter.search_rounds > 0 || proposals;
   for (const FrameStat& s : summary.frames) {
     json frame = {{"frame", s.frame},

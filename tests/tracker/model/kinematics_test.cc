@@ -20,6 +20,28 @@ constexpr double kHalfPi = std::numbers::pi / 2;
   EXPECT_LT(((a) - (b)).norm(), tol) \
       << "got " << (a).transpose() << " expected " << (b).transpose()
 
+// HandCentre against the middle of the hand part's axis of the whole
+// chain, on random poses, with arms of different hands.
+TEST(HandCentre, MatchesTheKinematicChain) {
+  Model model;
+  model.arms[1].hand.length = 0.15;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> angle(-2.0, 2.0);
+  for (int k = 0; k < 20; ++k) {
+    Pose pose;
+    for (int d = 0; d < kNumDofs; ++d) pose[d] = angle(rng);
+    const Kinematics kin = ForwardKinematics(model, pose);
+    for (Side s : kSides) {
+      const double half = 0.5 * model.arms[static_cast<int>(s)].hand.length;
+      const Eigen::Vector3d expected =
+          kin.world_from_part[Index(Hand(s))] * Eigen::Vector3d(0, 0, half);
+      EXPECT_VEC_NEAR(
+          HandCentre(model, s, pose.segment<kDofsPerArm>(FirstDof(s))),
+          expected, 1e-12);
+    }
+  }
+}
+
 class ArmKinematics : public ::testing::TestWithParam<Side> {
  protected:
   const Model model_;

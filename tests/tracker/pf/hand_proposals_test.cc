@@ -16,27 +16,6 @@
 namespace qmocap::pf {
 namespace {
 
-Eigen::Vector3d HandCentreByKinematics(const Model& model, const Pose& pose,
-                                       Side side) {
-  const Kinematics kin = ForwardKinematics(model, pose);
-  const double half = 0.5 * model.arms[static_cast<int>(side)].hand.length;
-  return kin.world_from_part[Index(Hand(side))] *
-         Eigen::Vector3d(0.0, 0.0, half);
-}
-
-TEST(HandCentre, MatchesTheKinematicChain) {
-  Model model;
-  model.arms[1].hand.length = 0.15;  // the arms may differ
-  for (int k = 0; k < 40; k += 3) {
-    const Pose pose = 1.7 * testing::TestMotion(k);
-    for (Side s : kSides) {
-      const Eigen::Vector3d a =
-          HandCentre(model, s, pose.segment<kDofsPerArm>(FirstDof(s)));
-      EXPECT_LT((a - HandCentreByKinematics(model, pose, s)).norm(), 1e-12);
-    }
-  }
-}
-
 TEST(ArmForHandPixel, PutsTheHandOnTheTarget) {
   const Model model;
   const Camera camera = Camera::Default(640, 480);

@@ -558,8 +558,8 @@ TEST_F(TrackCommand, WritesEstimateAndRunJson) {
   // The local search is on by default: its gains per arm, and the number of
   // hand-colour proposals it weighed.
   EXPECT_EQ(j["per_frame"][1]["search_gain"].size(), 2u);
-  EXPECT_GE(j["per_frame"][1]["proposals"].get<int>(), 0);
-  EXPECT_GE(j["per_frame"][1]["proposals_ms"].get<double>(), 0.0);
+  EXPECT_TRUE(j["per_frame"][1]["proposals"].is_number_integer());
+  EXPECT_TRUE(j["per_frame"][1]["proposals_ms"].is_number());
   for (const char* key :
        {"features_ms", "weighting_ms", "resampling_ms", "lookahead_ms"}) {
     EXPECT_TRUE(j["timing"].contains(key)) << key;
