@@ -250,18 +250,31 @@ void HiddenLineRemover::Run(std::span<const OutlinePiece> outline,
     boxes_[p] = Eigen::Vector4d(1e300, 1e300, -1e300, -1e300);
   }
   piece_boxes_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const OutlinePiece& s = outline[i];
-    ++part_begin_[s.part + 1];
-    const Eigen::Vector4d pb(
-        std::min(s.a.x(), s.b.x()), std::min(s.a.y(), s.b.y()),
-        std::max(s.a.x(), s.b.x()), std::max(s.a.y(), s.b.y()));
-    piece_boxes_[i] = pb;
-    Eigen::Vector4d& b = boxes_[s.part];
-    b[0] = std::min(b[0], pb[0]);
-    b[1] = std::min(b[1], pb[1]);
-    b[2] = std::max(b[2], pb[2]);
-    b[3] = std::max(b[3], pb[3]);
+  // Each run of pieces of one part grows a box in registers, merged into
+  // its part's when the run ends (min and max are exact, so the order does
+  // not matter).
+  for (int i = 0; i < n;) {
+    const int part = outline[i].part;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    int j = i;
+    for (; j < n && outline[j].part == part; ++j) {
+      const OutlinePiece& s = outline[j];
+      const Eigen::Vector4d pb(
+          std::min(s.a.x(), s.b.x()), std::min(s.a.y(), s.b.y()),
+          std::max(s.a.x(), s.b.x()), std::max(s.a.y(), s.b.y()));
+      piece_boxes_[j] = pb;
+      x0 = std::min(x0, pb[0]);
+      y0 = std::min(y0, pb[1]);
+      x1 = std::max(x1, pb[2]);
+      y1 = std::max(y1, pb[3]);
+    }
+    part_begin_[part + 1] += j - i;
+    Eigen::Vector4d& b = boxes_[part];
+    b[0] = std::min(b[0], x0);
+    b[1] = std::min(b[1], y0);
+    b[2] = std::max(b[2], x1);
+    b[3] = std::max(b[3], y1);
+    i = j;
   }
   for (int p = 0; p < kNumParts; ++p) {
     part_begin_[p + 1] += part_begin_[p];

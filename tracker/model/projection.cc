@@ -427,6 +427,7 @@ void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
       cache.begin = first;
       cache.end = pieces_.size();
       closed_form_fallbacks_ += cache.fallback ? 1 : 0;
+      out->outline_length_px[p] = cache.length_px;
       continue;
     }
     solids_[p] = MakePartSolid(quadrics_[p], shapes_[p], camera_from_part,
@@ -441,14 +442,23 @@ void ModelProjector::Project(const Kinematics& kin, const Camera& camera,
     cache.fallback = fallback;
     cache.begin = first;
     cache.end = pieces_.size();
+    double length = 0.0;
+    for (std::size_t i = first; i < cache.end; ++i) {
+      length += (pieces_[i].b - pieces_[i].a).norm();
+    }
+    cache.length_px = length;
+    out->outline_length_px[p] = length;
   }
-  for (const OutlinePiece& s : pieces_) {
-    out->outline.push_back({s.a, s.b, s.part});
-    out->outline_length_px[s.part] += (s.b - s.a).norm();
+  if (out->with_outline) {
+    for (const OutlinePiece& s : pieces_) {
+      out->outline.push_back({s.a, s.b, s.part});
+    }
   }
   if (!options_.hidden_lines) {
-    for (const ContourSegment& s : out->outline) {
-      if (((output_parts >> s.part) & 1u) != 0) out->visible.push_back(s);
+    for (const OutlinePiece& s : pieces_) {
+      if (((output_parts >> s.part) & 1u) != 0) {
+        out->visible.push_back({s.a, s.b, s.part});
+      }
     }
     for (int p = 0; p < kNumParts; ++p) {
       if (((output_parts >> p) & 1u) != 0) {

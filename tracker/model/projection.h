@@ -64,10 +64,15 @@ struct ProjectionOptions {
 };
 
 struct ProjectedModel {
-  std::vector<ContourSegment> outline;  // every part's outline, grouped by part
+  // Every part's outline, grouped by part; left empty when !with_outline
+  // (outline_length_px is given either way).
+  std::vector<ContourSegment> outline;
   std::vector<ContourSegment> visible;  // the unoccluded pieces of `outline`
   std::array<double, kNumParts> outline_length_px{};
   std::array<double, kNumParts> visible_length_px{};
+  // Whether Project fills `outline` (a caller that samples only `visible`
+  // saves the copy). Kept by Clear().
+  bool with_outline = true;
   // Keeps the capacity of the vectors.
   void Clear();
 };
@@ -157,6 +162,7 @@ class ModelProjector {
     bool valid = false;
     Eigen::Isometry3d camera_from_part = Eigen::Isometry3d::Identity();
     bool fallback = false;
+    double length_px = 0.0;  // the outline length of its pieces
     std::size_t begin = 0;
     std::size_t end = 0;
   };

@@ -21,14 +21,10 @@ struct HandAxis {
 // std::lround for a finite |v| < 2^31, without the library call: v - trunc(v)
 // is exact there.
 int RoundHalfAway(double v) {
-  int i = static_cast<int>(v);
+  const int i = static_cast<int>(v);
   const double f = v - static_cast<double>(i);
-  if (f >= 0.5) {
-    ++i;
-  } else if (f <= -0.5) {
-    --i;
-  }
-  return i;
+  // Without branches: the fraction's side is as good as random.
+  return i + static_cast<int>(f >= 0.5) - static_cast<int>(f <= -0.5);
 }
 
 HandAxis AxisOf(const Model& model, const Kinematics& kin, Side side) {

@@ -82,7 +82,9 @@ CostTerms Likelihood::Evaluate(const Pose& pose, int worker, bool detail) {
   Worker& w = *workers_[worker];
   CostTerms t;
   ForwardKinematics(model_, pose, &w.kin);
-  // Only the sampled parts need their hidden lines removed.
+  // Only the sampled parts need their hidden lines removed, and only the
+  // outline's lengths are read.
+  w.projection.with_outline = false;
   w.projector.Project(w.kin, camera_, &w.projection, output_parts_);
   if (detail) {
     t.edge_detail =
@@ -144,6 +146,7 @@ void Likelihood::CostParts(const Pose& pose, int worker, double* shared,
 const ProjectedModel& Likelihood::Project(const Pose& pose) {
   Worker& w = *workers_[0];
   ForwardKinematics(model_, pose, &w.kin);
+  w.projection.with_outline = true;
   w.projector.Project(w.kin, camera_, &w.projection);
   return w.projection;
 }
