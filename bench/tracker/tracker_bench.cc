@@ -4,6 +4,10 @@
 //                        sampling + colour + priors, one core (_NoCapArcs:
 //                        the outline without the cap arcs; _NoHiddenLines:
 //                        without hidden-line removal);
+//   BM_ParticleStages/K  the same poses through the particle's stages,
+//                        cumulative (0 kinematics, 1 + projection, 2 +
+//                        hidden lines, 3 + contour term; 4 kinematics +
+//                        colour term);
 //   BM_Features          the per-frame image features;
 //   BM_ChamferDt/O/I     the DT of all edges of one frame, whole image, one
 //                        core; O: with orientation (the default); I: the
@@ -119,6 +123,74 @@ void BM_ParticleCost_NoHiddenLines(benchmark::State& state) {
   RunParticleCost(state, options);
 }
 BENCHMARK(BM_ParticleCost_NoHiddenLines);
+
+// The particle's stages, cumulative, on the poses of BM_ParticleCost: 0 =
+// forward kinematics; 1 = + projection of the outline; 2 = + hidden lines
+// (the parts the contour term samples); 3 = + the contour term of both arms;
+// 4 = forward kinematics + the colour term of both hands. The differences
+// give each stage's share.
+void BM_ParticleStages(benchmark::State& state) {
+  const Fixture& f = Get();
+  const int stage = static_cast<int>(state.range(0));
+  FeatureExtractor fx(f.config.features);
+  ImageFeatures features;
+  fx.Compute(f.frames[0], &features, nullptr);
+  fx.Compute(f.frames[1], &features, nullptr);
+  const LikelihoodOptions& lo = f.config.likelihood;
+  ProjectionOptions projection = lo.projection;
+  projection.hidden_lines = stage >= 2;
+  ModelProjector projector(f.model, projection);
+  std::array<std::array<bool, kNumParts>, 2> arm_parts{};
+  unsigned sampled = 0;
+  for (Side s : kSides) {
+    for (PartId p : {UpperArm(s), Forearm(s), Hand(s)}) {
+      arm_parts[static_cast<int>(s)][Index(p)] = true;
+      sampled |= 1u << Index(p);
+    }
+  }
+  const Kinematics start = ForwardKinematics(f.model, testing::TestMotion(0));
+  std::array<ColourHistogram, 2> references;
+  for (Side s : kSides) {
+    references[static_cast<int>(s)] =
+        HistogramOfRect(features.bins, features.colour_bins,
+                        HandRectFromPose(f.model, start, f.camera, s));
+  }
+  std::vector<Pose> poses(500);
+  Stream rng(StreamKey(1, 2));
+  for (Pose& p : poses) {
+    for (int d = 0; d < kNumDofs; ++d) {
+      p[d] = testing::TestMotion(1)[d] +
+             f.config.filter.process_noise[d] * rng.Normal();
+    }
+    p = f.model.Clamp(p);
+  }
+  Kinematics kin;
+  ProjectedModel out;
+  out.with_outline = false;
+  std::size_t i = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    ForwardKinematics(f.model, poses[i++ % poses.size()], &kin);
+    if (stage == 4) {
+      for (Side s : kSides) {
+        sink += ColourCost(
+            f.model, kin, f.camera, features.bins, features.colour_bins, s,
+            references[static_cast<int>(s)], lo.colour, features.colour_soft);
+      }
+    } else if (stage >= 1) {
+      projector.Project(kin, f.camera, &out, sampled);
+      if (stage == 3) {
+        for (const auto& parts : arm_parts) {
+          sink += EdgeCost(out, features, parts, lo.edges).cost;
+        }
+      }
+      sink += static_cast<double>(out.visible.size());
+    }
+    benchmark::DoNotOptimize(sink);
+    benchmark::DoNotOptimize(kin);
+  }
+}
+BENCHMARK(BM_ParticleStages)->DenseRange(0, 4);
 
 void BM_Features(benchmark::State& state) {
   const Fixture& f = Get();
