@@ -607,6 +607,42 @@ TEST(ModelProjection, OutputPartsSelectExactlyThosePartsPieces) {
   EXPECT_GT(compared, 3000);
 }
 
+// Without the outline copy (as the tracker's weighting asks), the visible
+// pieces and every length are the same bit for bit, with and without hidden
+// lines; the flag survives Clear.
+TEST(ModelProjection, WithoutTheOutlineCopyTheRestIsUnchanged) {
+  const Model model;
+  for (bool hidden : {true, false}) {
+    ProjectionOptions options;
+    options.hidden_lines = hidden;
+    ModelProjector with(model, options);
+    ModelProjector without(model, options);
+    ProjectedModel a, b;
+    b.with_outline = false;
+    std::mt19937_64 rng(31);
+    const Camera camera = Camera::Default();
+    for (int trial = 0; trial < 100; ++trial) {
+      const unsigned mask =
+          trial % 2 == 0 ? 0xfcu : HiddenLineRemover::kAllParts;
+      const Kinematics kin =
+          ForwardKinematics(model, test::RandomPose(model, rng));
+      with.Project(kin, camera, &a, mask);
+      without.Project(kin, camera, &b, mask);
+      ASSERT_FALSE(a.outline.empty());
+      ASSERT_TRUE(b.outline.empty());
+      ASSERT_FALSE(b.with_outline);
+      ASSERT_EQ(b.visible.size(), a.visible.size()) << "trial " << trial;
+      for (std::size_t i = 0; i < a.visible.size(); ++i) {
+        ASSERT_EQ(b.visible[i].a, a.visible[i].a) << "trial " << trial;
+        ASSERT_EQ(b.visible[i].b, a.visible[i].b) << "trial " << trial;
+        ASSERT_EQ(b.visible[i].part, a.visible[i].part);
+      }
+      ASSERT_EQ(b.outline_length_px, a.outline_length_px);
+      ASSERT_EQ(b.visible_length_px, a.visible_length_px);
+    }
+  }
+}
+
 TEST(ModelProjection, DefaultViewHasEveryPart) {
   const Model model;
   ModelProjector projector(model);
