@@ -63,26 +63,34 @@ const Fixture& Get() {
   return f;
 }
 
-template <typename T>
-void SetReferences(const Fixture& f, const ImageFeatures& features, T* lik) {
+// The hands' reference histograms, from the pose of frame 0.
+std::array<ColourHistogram, 2> HandReferences(const Fixture& f,
+                                              const ImageFeatures& features) {
   const Kinematics kin = ForwardKinematics(f.model, testing::TestMotion(0));
+  std::array<ColourHistogram, 2> references;
   for (Side s : kSides) {
-    lik->SetReference(
-        s, HistogramOfRect(features.bins, features.colour_bins,
-                           HandRectFromPose(f.model, kin, f.camera, s)));
+    references[static_cast<int>(s)] =
+        HistogramOfRect(features.bins, features.colour_bins,
+                        HandRectFromPose(f.model, kin, f.camera, s));
   }
+  return references;
 }
 
-void RunParticleCost(benchmark::State& state,
-                     const LikelihoodOptions& options) {
-  const Fixture& f = Get();
+template <typename T>
+void SetReferences(const Fixture& f, const ImageFeatures& features, T* lik) {
+  const std::array<ColourHistogram, 2> references = HandReferences(f, features);
+  for (Side s : kSides) lik->SetReference(s, references[static_cast<int>(s)]);
+}
+
+// The features of frame 1, with frame 0 before it for the motion.
+void FeaturesOfFrame1(const Fixture& f, ImageFeatures* features) {
   FeatureExtractor fx(f.config.features);
-  ImageFeatures features;
-  fx.Compute(f.frames[0], &features, nullptr);
-  fx.Compute(f.frames[1], &features, nullptr);
-  Likelihood lik(f.model, f.camera, options, 1);
-  SetReferences(f, features, &lik);
-  lik.SetFrame(&features, f.model.rest_pose);
+  fx.Compute(f.frames[0], features, nullptr);
+  fx.Compute(f.frames[1], features, nullptr);
+}
+
+// 500 particles as one filter step would draw them around frame 1's pose.
+std::vector<Pose> ParticlePoses(const Fixture& f) {
   std::vector<Pose> poses(500);
   Stream rng(StreamKey(1, 2));
   for (Pose& p : poses) {
@@ -92,6 +100,18 @@ void RunParticleCost(benchmark::State& state,
     }
     p = f.model.Clamp(p);
   }
+  return poses;
+}
+
+void RunParticleCost(benchmark::State& state,
+                     const LikelihoodOptions& options) {
+  const Fixture& f = Get();
+  ImageFeatures features;
+  FeaturesOfFrame1(f, &features);
+  Likelihood lik(f.model, f.camera, options, 1);
+  SetReferences(f, features, &lik);
+  lik.SetFrame(&features, f.model.rest_pose);
+  const std::vector<Pose> poses = ParticlePoses(f);
   std::size_t i = 0;
   std::array<double, 2> arm;
   double shared;
@@ -132,10 +152,8 @@ BENCHMARK(BM_ParticleCost_NoHiddenLines);
 void BM_ParticleStages(benchmark::State& state) {
   const Fixture& f = Get();
   const int stage = static_cast<int>(state.range(0));
-  FeatureExtractor fx(f.config.features);
   ImageFeatures features;
-  fx.Compute(f.frames[0], &features, nullptr);
-  fx.Compute(f.frames[1], &features, nullptr);
+  FeaturesOfFrame1(f, &features);
   const LikelihoodOptions& lo = f.config.likelihood;
   ProjectionOptions projection = lo.projection;
   projection.hidden_lines = stage >= 2;
@@ -148,22 +166,8 @@ void BM_ParticleStages(benchmark::State& state) {
       sampled |= 1u << Index(p);
     }
   }
-  const Kinematics start = ForwardKinematics(f.model, testing::TestMotion(0));
-  std::array<ColourHistogram, 2> references;
-  for (Side s : kSides) {
-    references[static_cast<int>(s)] =
-        HistogramOfRect(features.bins, features.colour_bins,
-                        HandRectFromPose(f.model, start, f.camera, s));
-  }
-  std::vector<Pose> poses(500);
-  Stream rng(StreamKey(1, 2));
-  for (Pose& p : poses) {
-    for (int d = 0; d < kNumDofs; ++d) {
-      p[d] = testing::TestMotion(1)[d] +
-             f.config.filter.process_noise[d] * rng.Normal();
-    }
-    p = f.model.Clamp(p);
-  }
+  const std::array<ColourHistogram, 2> references = HandReferences(f, features);
+  const std::vector<Pose> poses = ParticlePoses(f);
   Kinematics kin;
   ProjectedModel out;
   out.with_outline = false;
@@ -258,10 +262,8 @@ void BM_FilterStep(benchmark::State& state) {
   const Fixture& f = Get();
   const int threads = static_cast<int>(state.range(0));
   ThreadPool pool(threads);
-  FeatureExtractor fx(f.config.features);
   ImageFeatures features;
-  fx.Compute(f.frames[0], &features, nullptr);
-  fx.Compute(f.frames[1], &features, nullptr);
+  FeaturesOfFrame1(f, &features);
   Likelihood lik(f.model, f.camera, f.config.likelihood, threads);
   SetReferences(f, features, &lik);
   lik.SetFrame(&features, f.model.rest_pose);

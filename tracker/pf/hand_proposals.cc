@@ -263,11 +263,12 @@ void HandProposer::Propose(const cv::Mat& bins, int nbins, bool soft,
     if (!any_free || !reference_[i] || reference_[i]->count == 0) return;
     const ArmDims& arm = model_.arms[i];
     const Eigen::Vector4d x0 = from.segment<4>(first);
-    const Eigen::Vector3d hand = HandCentre(model_, side, x0);
-    const Eigen::Vector3d hand_in_camera = camera_.camera_from_world * hand;
+    const Eigen::Vector3d hand_in_camera =
+        camera_.camera_from_world * HandCentre(model_, side, x0);
     const Eigen::Vector3d shoulder_in_camera =
         camera_.camera_from_world * kin.arms[i].shoulder;
-    if (hand_in_camera.z() <= 1e-6 || shoulder_in_camera.z() <= 1e-6) {
+    if (hand_in_camera.z() <= 1e-6 || shoulder_in_camera.z() <= 1e-6 ||
+        !estimated_hand[i]) {
       return;
     }
     // Sizes in the image at the hand's depth (the window) and the
@@ -283,7 +284,7 @@ void HandProposer::Propose(const cv::Mat& bins, int nbins, bool soft,
     const double reach_px = 1.2 * f * reach_m / shoulder_in_camera.z();
     const Eigen::Vector2d shoulder_px =
         camera_.ProjectInCamera(shoulder_in_camera);
-    const Eigen::Vector2d hand_px = camera_.ProjectInCamera(hand_in_camera);
+    const Eigen::Vector2d& hand_px = *estimated_hand[i];
     // Local maxima (3x3) within reach and off the head, best first.
     std::vector<ColourPeak> found;
     const int gw = score_.cols;
