@@ -42,6 +42,9 @@ features:                 # sections IV-A and IV-C
   blur_sigma_px: 1.0
   canny_low: 40.0
   canny_high: 100.0
+  moving_canny_scale: 1.0  # beyond-paper: also edges at this times the thresholds where the frame changed (1 = off)
+  motion_blur_px: 4       # ... within this many pixels of a change
+  motion_noise_factor: 5.0  # ... of more than this times the frame's median change
   dt_truncate_px: 20.0
   dt_mask: 3              # 3, 5 or 0 (exact)
   motion: normal_flow     # none | normal_flow | difference | farneback

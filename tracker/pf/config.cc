@@ -172,6 +172,10 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     f.blur_sigma_px = m.Double("blur_sigma_px", f.blur_sigma_px);
     f.canny_low = m.Double("canny_low", f.canny_low);
     f.canny_high = m.Double("canny_high", f.canny_high);
+    f.moving_canny_scale = m.Double("moving_canny_scale", f.moving_canny_scale);
+    f.motion_blur_px = m.Int("motion_blur_px", f.motion_blur_px);
+    f.motion_noise_factor =
+        m.Double("motion_noise_factor", f.motion_noise_factor);
     f.dt_truncate_px =
         static_cast<float>(m.Double("dt_truncate_px", f.dt_truncate_px));
     f.dt_mask = m.Int("dt_mask", f.dt_mask);
@@ -315,6 +319,9 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
        {{"blur_sigma_px", f.blur_sigma_px},
         {"canny_low", f.canny_low},
         {"canny_high", f.canny_high},
+        {"moving_canny_scale", f.moving_canny_scale},
+        {"motion_blur_px", f.motion_blur_px},
+        {"motion_noise_factor", f.motion_noise_factor},
         {"dt_truncate_px", f.dt_truncate_px},
         {"dt_mask", f.dt_mask},
         {"motion", MotionName(f.motion)},

@@ -38,6 +38,13 @@ void FeatureOptions::Check(const std::string& source) const {
           "features.motion_min_diff", "must be finite and >= 0");
   Require(std::isfinite(min_gradient) && min_gradient > 0.0, source,
           "features.min_gradient", "must be > 0");
+  Require(std::isfinite(moving_canny_scale) && moving_canny_scale > 0.0 &&
+              moving_canny_scale <= 1.0,
+          source, "features.moving_canny_scale", "must be in (0, 1]");
+  Require(std::isfinite(motion_noise_factor) && motion_noise_factor >= 0.0,
+          source, "features.motion_noise_factor", "must be finite and >= 0");
+  Require(motion_blur_px >= 0 && motion_blur_px <= 20, source,
+          "features.motion_blur_px", "must be in [0, 20]");
   Require(motion_dilate_px >= 0 && motion_dilate_px <= 10, source,
           "features.motion_dilate_px", "must be in [0, 10]");
   Require(std::isfinite(k_of) && k_of > 0.0, source, "edges.k_of",
@@ -353,6 +360,43 @@ void FeatureExtractor::ComputeEdges(const cv::Mat& bgr, ImageFeatures* out,
       cv::Sobel(out->grey, dx_, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
       cv::Sobel(out->grey, dy_, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
       cv::Canny(dx_, dy_, out->edges, options_.canny_low, options_.canny_high);
+      if (options_.moving_canny_scale < 1.0 &&
+          options_.motion != MotionMode::kNone && !prev_grey_.empty() &&
+          prev_grey_.size() == out->grey.size()) {
+        const double s = options_.moving_canny_scale;
+        cv::Canny(dx_, dy_, weak_edges_, s * options_.canny_low,
+                  s * options_.canny_high);
+        cv::absdiff(out->grey, prev_grey_, changed_);
+        // Averaged over 5x5 pixels: a moving limb changes a whole region,
+        // noise single pixels.
+        cv::blur(changed_, changed_, cv::Size(5, 5), cv::Point(-1, -1),
+                 cv::BORDER_REPLICATE);
+        // Changed: |I_t| above motion_min_diff and above the sensor noise,
+        // motion_noise_factor times the frame's median |I_t| (most of a
+        // frame does not move).
+        std::array<int, 256> counts{};
+        for (int y = 0; y < changed_.rows; ++y) {
+          const unsigned char* c = changed_.ptr<unsigned char>(y);
+          for (int x = 0; x < changed_.cols; ++x) ++counts[c[x]];
+        }
+        const long half = static_cast<long>(changed_.total()) / 2;
+        long seen = 0;
+        int median = 0;
+        while (median < 255 && seen + counts[median] <= half) {
+          seen += counts[median++];
+        }
+        const double threshold = std::max(
+            options_.motion_min_diff, options_.motion_noise_factor * median);
+        cv::threshold(changed_, changed_, threshold, 255, cv::THRESH_BINARY);
+        const int r = options_.motion_blur_px;
+        if (r > 0) {
+          cv::dilate(changed_, changed_,
+                     cv::getStructuringElement(cv::MORPH_RECT,
+                                               cv::Size(2 * r + 1, 2 * r + 1)));
+        }
+        cv::bitwise_and(weak_edges_, changed_, weak_edges_);
+        cv::bitwise_or(out->edges, weak_edges_, out->edges);
+      }
     } else if (options_.colour_soft) {
       bgr.copyTo(out->bins);
     } else {

@@ -33,6 +33,15 @@ struct FeatureOptions {
   double blur_sigma_px = 1.0;  // Gaussian pre-smoothing (0: none)
   double canny_low = 40.0;
   double canny_high = 100.0;
+  // Beyond-paper: where the frame changed since the last one, edges are
+  // also taken at moving_canny_scale times both Canny thresholds (a fast
+  // limb's outline is blurred and weak); 1 = off. Changed: |I_t| averaged
+  // over 5x5 pixels above motion_min_diff and above motion_noise_factor
+  // times its median over the frame (the noise), within motion_blur_px of
+  // such a pixel.
+  double moving_canny_scale = 1.0;
+  int motion_blur_px = 4;
+  double motion_noise_factor = 5.0;
   float dt_truncate_px = 20.0f;  // DT values are capped here
   // Chamfer mask of the DTs (chamfer.h): 3, 5 or 0 (exact Euclidean). With
   // `orientation` the DT of all edges always uses the 5x5 mask.
@@ -193,7 +202,7 @@ class FeatureExtractor {
   FeatureOptions options_;
   ChamferMask mask_all_, mask_of_;
   cv::Mat prev_grey_;
-  cv::Mat raw_grey_, dx_, dy_;
+  cv::Mat raw_grey_, dx_, dy_, weak_edges_, changed_;
   cv::Mat scratch_flow_, scratch_dt_of_, orient_all_;
   cv::Mat scratch_inv_, scratch_inv_of_;  // exact (dt_mask 0) DT input
   std::vector<Band> bands_;

@@ -150,6 +150,46 @@ TEST(Features, NormalFlowMarksOnlyMovingEdges) {
   EXPECT_FLOAT_EQ(f.dt.at<float>(50, 20), f.dt_all.at<float>(50, 20));
 }
 
+// A limb moving fast leaves weak, blurred edges: with moving_canny_scale
+// they are also taken where the frame changed since the last one, and only
+// there (a static bar of the same contrast gives none).
+TEST(Features, WeakEdgesAreTakenWhereTheFrameChanged) {
+  const auto frame = [](int x) {
+    cv::Mat img(120, 160, CV_8UC3, cv::Scalar(100, 100, 100));
+    const cv::Scalar weak(123, 123, 123);
+    cv::rectangle(img, cv::Rect(5, 5, 10, 100), weak, cv::FILLED);
+    cv::rectangle(img, cv::Rect(x, 40, 40, 40), weak, cv::FILLED);
+    return img;
+  };
+  const auto edges_in = [](const cv::Mat& edges, int x0, int x1) {
+    return cv::countNonZero(edges.colRange(x0, x1));
+  };
+  for (const double scale : {1.0, 0.5}) {
+    FeatureOptions o;
+    o.moving_canny_scale = scale;
+    FeatureExtractor fx(o);
+    ImageFeatures f;
+    // The first frame has no last one: the default thresholds only.
+    fx.Compute(frame(60), &f, nullptr);
+    EXPECT_EQ(cv::countNonZero(f.edges), 0) << scale;
+    fx.Compute(frame(70), &f, nullptr);
+    EXPECT_EQ(edges_in(f.edges, 0, 30), 0) << scale;
+    if (scale == 1.0) {
+      EXPECT_EQ(edges_in(f.edges, 30, 160), 0);
+    } else {
+      // The square's outline (about 160 pixels).
+      EXPECT_GT(edges_in(f.edges, 30, 160), 100);
+      EXPECT_GT(cv::countNonZero(f.moving), 50);
+    }
+  }
+  FeatureOptions bad;
+  bad.moving_canny_scale = 0.0;
+  EXPECT_THROW(bad.Check("t.yaml"), InputError);
+  bad = {};
+  bad.motion_blur_px = -1;
+  EXPECT_THROW(bad.Check("t.yaml"), InputError);
+}
+
 TEST(Features, SameImageTwiceHasNoMovingEdges) {
   FeatureExtractor fx(FeatureOptions{});
   ImageFeatures f;
