@@ -247,27 +247,31 @@ TEST(Track, LookAheadGivesTheSameTrack) {
   for (int k : {3, 4, 11}) {
     std::ofstream(FramePath(dir / "seq", k), std::ios::trunc) << "bad";
   }
-  TrackSummary results[2];
-  for (int r = 0; r < 2; ++r) {
-    TrackSetup setup = SequenceSetup(dir / "seq");
-    TrackRunOptions o;
-    o.config.filter.particles = 100;
-    o.threads = 2;
-    o.quiet = true;
-    o.skip_bad_frames = true;
-    o.look_ahead = r == 1;
-    results[r] = Track(&setup, o);
+  // Also with the weak edges of moving limbs, which read the next frame.
+  for (const double weak : {1.0, 0.7}) {
+    TrackSummary results[2];
+    for (int r = 0; r < 2; ++r) {
+      TrackSetup setup = SequenceSetup(dir / "seq");
+      TrackRunOptions o;
+      o.config.filter.particles = 100;
+      o.config.features.moving_canny_scale = weak;
+      o.threads = 2;
+      o.quiet = true;
+      o.skip_bad_frames = true;
+      o.look_ahead = r == 1;
+      results[r] = Track(&setup, o);
+    }
+    EXPECT_EQ(results[1].skipped_frames, (std::vector<int>{3, 4, 11}));
+    EXPECT_EQ(results[0].skipped_frames, results[1].skipped_frames);
+    ASSERT_EQ(results[0].estimate.poses.size(), 12u);
+    ASSERT_EQ(results[1].estimate.poses.size(), 12u);
+    for (int k = 0; k < 12; ++k) {
+      EXPECT_EQ(results[0].estimate.poses[k], results[1].estimate.poses[k])
+          << "frame " << k << ", moving_canny_scale " << weak;
+    }
+    EXPECT_EQ(results[0].frames[1].lookahead_ms, 0.0);
+    EXPECT_GT(results[1].frames[1].lookahead_ms, 0.0);
   }
-  EXPECT_EQ(results[1].skipped_frames, (std::vector<int>{3, 4, 11}));
-  EXPECT_EQ(results[0].skipped_frames, results[1].skipped_frames);
-  ASSERT_EQ(results[0].estimate.poses.size(), 12u);
-  ASSERT_EQ(results[1].estimate.poses.size(), 12u);
-  for (int k = 0; k < 12; ++k) {
-    EXPECT_EQ(results[0].estimate.poses[k], results[1].estimate.poses[k])
-        << "frame " << k;
-  }
-  EXPECT_EQ(results[0].frames[1].lookahead_ms, 0.0);
-  EXPECT_GT(results[1].frames[1].lookahead_ms, 0.0);
   fs::remove_all(dir);
 }
 
