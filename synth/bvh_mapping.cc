@@ -32,25 +32,42 @@ std::string Compact(std::string_view name) {
   return out;
 }
 
-// Words a single side letter is glued to: "lShldr", "rradius", "lhand".
+// Words a single side letter is glued to: "lShldr", "rradius", "lhand",
+// and OptiTrack's "LUArm", "LFArm" (compact: "luarm", "lfarm").
 bool StartsWithBodyWord(std::string_view w) {
   for (const std::string_view body :
        {"shoulder", "shldr",    "collar",  "clav",    "scapula",  "arm",
         "uparm",    "upperarm", "humerus", "forearm", "lowerarm", "loarm",
-        "elbow",    "radius",   "ulna",    "wrist",   "hand",     "finger",
-        "thumb",    "index",    "pinky",   "femur",   "tibia",    "thigh",
-        "shin",     "knee",     "leg",     "upleg",   "foot",     "toe",
-        "hip",      "ankle",    "heel"}) {
+        "uarm",     "farm",     "elbow",   "radius",  "ulna",     "wrist",
+        "hand",     "finger",   "thumb",   "index",   "pinky",    "femur",
+        "tibia",    "thigh",    "shin",    "knee",    "leg",      "upleg",
+        "foot",     "toe",      "hip",     "ankle",   "heel"}) {
     if (w.substr(0, body.size()) == body) return true;
   }
   return false;
+}
+
+// OptiTrack Motive's forearm: "LFArm", "RFArm" ("lfarm", "rfarm").
+bool IsOptiTrackForearm(const std::string& compact) {
+  return compact == "lfarm" || compact == "rfarm";
+}
+
+// A compact name without its digits: the segments of one bone split in two
+// ("upperarm01.L", "upperarm02.L") have the same.
+std::string WithoutDigits(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    if (std::isdigit(static_cast<unsigned char>(c)) == 0) out += c;
+  }
+  return out;
 }
 
 // 0: named elbow, 1: forearm or lower arm, 2: radius or ulna (the ASF bone
 // that starts at the elbow); -1: none. A lower rank wins.
 int ElbowRank(const std::string& compact) {
   if (Contains(compact, "elbow")) return 0;
-  if (ContainsAny(compact, {"forearm", "lowerarm", "lowarm", "loarm"})) {
+  if (ContainsAny(compact, {"forearm", "lowerarm", "lowarm", "loarm"}) ||
+      IsOptiTrackForearm(compact)) {
     return 1;
   }
   if (ContainsAny(compact, {"radius", "ulna"})) return 2;
@@ -153,6 +170,15 @@ std::optional<Side> SideOfName(std::string_view name) {
       (w[0] == 'l' ? left : right) = true;
     }
   }
+  if (!left && !right) {
+    // A side letter glued to an abbreviation that is a word of its own in
+    // the name: OptiTrack's "LUArm", "RFArm" ("lu arm", "rf arm").
+    const std::string c = Compact(name);
+    if (c.size() > 1 && (c[0] == 'l' || c[0] == 'r') &&
+        StartsWithBodyWord(std::string_view(c).substr(1))) {
+      (c[0] == 'l' ? left : right) = true;
+    }
+  }
   if (left == right) return std::nullopt;
   return left ? Side::kLeft : Side::kRight;
 }
@@ -234,6 +260,12 @@ std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
     while (shoulder >= 0 && (twist[shoulder] || coincide(shoulder, elbow))) {
       shoulder = parents[shoulder];
     }
+    // An upper arm in segments ("upperarm01" -> "upperarm02"): the first.
+    while (shoulder >= 0 && parents[shoulder] >= 0 &&
+           WithoutDigits(compact[parents[shoulder]]) ==
+               WithoutDigits(compact[shoulder])) {
+      shoulder = parents[shoulder];
+    }
     if (shoulder < 0) {
       Fail(clip, where,
            "no joint above the " + arm + " elbow " + Quoted(names[elbow]));
@@ -252,7 +284,10 @@ std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
       const int j = stack.back();
       stack.pop_back();
       if (clip.IsEndSite(j)) continue;
-      if (twist[j] || coincide(j, elbow)) {
+      // Past twist helpers, joints at the elbow's centre and the forearm's
+      // further segments ("lowerarm01" -> "lowerarm02").
+      if (twist[j] || coincide(j, elbow) ||
+          WithoutDigits(compact[j]) == WithoutDigits(compact[elbow])) {
         stack.insert(stack.end(), children[j].rbegin(), children[j].rend());
       } else {
         below.push_back(j);

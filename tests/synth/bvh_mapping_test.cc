@@ -374,6 +374,87 @@ const Skeleton kSidePrefix{"SidePrefix",
                            "{s}_elbow",
                            "{s}_wrist"};
 
+// OptiTrack Motive: clavicle LShoulder, then LUArm, LFArm, LHand.
+const Skeleton kMotive{"OptiTrackMotive", "Hip",    "Ab",      "{S}Shoulder",
+                       "{S}UArm",         "",       "{S}FArm", "",
+                       "{S}Hand",         "",       "",        "{S}Thigh",
+                       "{S}Shin",         false,    2.5,       "{S}UArm",
+                       "{S}FArm",         "{S}Hand"};
+const Skeleton kXsens{"XsensMvn",
+                      "Pelvis",
+                      "T8",
+                      "{Side}Shoulder",
+                      "{Side}UpperArm",
+                      "",
+                      "{Side}ForeArm",
+                      "",
+                      "{Side}Hand",
+                      "",
+                      "",
+                      "{Side}UpperLeg",
+                      "{Side}LowerLeg",
+                      false,
+                      2.5,
+                      "{Side}UpperArm",
+                      "{Side}ForeArm",
+                      "{Side}Hand"};
+const Skeleton kUnityHumanoid{"UnityHumanoid",
+                              "Hips",
+                              "Spine",
+                              "{Side}Shoulder",
+                              "{Side}UpperArm",
+                              "",
+                              "{Side}LowerArm",
+                              "",
+                              "{Side}Hand",
+                              "",
+                              "{Side}IndexProximal",
+                              "{Side}UpperLeg",
+                              "{Side}LowerLeg",
+                              false,
+                              2.5,
+                              "{Side}UpperArm",
+                              "{Side}LowerArm",
+                              "{Side}Hand"};
+const Skeleton kKinect{"Kinect",
+                       "SpineBase",
+                       "SpineShoulder",
+                       "",
+                       "Shoulder{Side}",
+                       "",
+                       "Elbow{Side}",
+                       "",
+                       "Wrist{Side}",
+                       "Hand{Side}",
+                       "HandTip{Side}",
+                       "Hip{Side}",
+                       "Knee{Side}",
+                       false,
+                       2.5,
+                       "Shoulder{Side}",
+                       "Elbow{Side}",
+                       "Wrist{Side}"};
+// MakeHuman: the upper arm and forearm in two segments each, the second
+// not named a twist.
+const Skeleton kMakeHuman{"MakeHuman",
+                          "root",
+                          "spine01",
+                          "clavicle.{S}",
+                          "upperarm01.{S}",
+                          "upperarm02.{S}",
+                          "lowerarm01.{S}",
+                          "lowerarm02.{S}",
+                          "wrist.{S}",
+                          "",
+                          "finger1-1.{S}",
+                          "upperleg01.{S}",
+                          "lowerleg01.{S}",
+                          false,
+                          2.5,
+                          "upperarm01.{S}",
+                          "lowerarm01.{S}",
+                          "wrist.{S}"};
+
 class AutoMapping : public ::testing::TestWithParam<Skeleton> {};
 
 TEST_P(AutoMapping, FindsTheJointsAndRetargetsTheKnownAngles) {
@@ -409,7 +490,8 @@ INSTANTIATE_TEST_SUITE_P(Namings, AutoMapping,
                                            kMotionBuilderRolls, kMixamo,
                                            kMaxBiped, kPoser, kAsfBones,
                                            kUnreal, kBlender, kSmpl, kSmplLower,
-                                           kDaz, kSidePrefix),
+                                           kDaz, kSidePrefix, kMotive, kXsens,
+                                           kUnityHumanoid, kKinect, kMakeHuman),
                          [](const ::testing::TestParamInfo<Skeleton>& param) {
                            return param.param.label;
                          });
@@ -432,6 +514,9 @@ TEST(JointNames, WordsAndSides) {
       {"radius", std::nullopt},         {"lowerarm", std::nullopt},
       {"lowerback", std::nullopt},      {"Spine", std::nullopt},
       {"Left_r", std::nullopt},         {"ring_01", std::nullopt},
+      {"LUArm", Side::kLeft},           {"RFArm", Side::kRight},
+      {"Reference", std::nullopt},      {"Root", std::nullopt},
+      {"ElbowLeft", Side::kLeft},       {"upperarm02.R", Side::kRight},
   };
   for (const auto& [name, side] : cases) {
     EXPECT_EQ(SideOfName(name), side) << name;
