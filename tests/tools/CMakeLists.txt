@@ -4,4 +4,4 @@ qmocap_test(tools full_disk_test
   LABELS gl
 )
 add_dependencies(tools_full_disk_test qmocap-synth qmocap-track qmocap-eval
-                 qmocap-bench)
+                 qmocap-bench qmocap-sequence-video)

@@ -120,6 +120,15 @@ TEST_F(FullDisk, EvalFailsCleanly) {
   ExpectNothingLeft();
 }
 
+TEST_F(FullDisk, SequenceVideoFailsCleanly) {
+  const Result r = Run("qmocap-sequence-video " + Seq().string() + " " +
+                       (Disk() / "video").string() + " --codec MJPG --quiet");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("disk full"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(Disk().string()), std::string::npos) << r.err;
+  ExpectNothingLeft();
+}
+
 // The bench keeps the logs its message points at (scenes/NAME/synth.log),
 // but writes no summary and leaves no staging folder or partial sequence.
 TEST_F(FullDisk, BenchFailsWithoutASummary) {

@@ -21,4 +21,4 @@ qmocap_test(tracker pf
   DEPS qmocap_tracker_test_scene qmocap::tracker assimp::assimp nlohmann_json::nlohmann_json
 )
 # The command tests run the built executable.
-add_dependencies(tracker_pf qmocap-track)
+add_dependencies(tracker_pf qmocap-track qmocap-sequence-video)

@@ -65,6 +65,14 @@ int RunTrack(const std::string& args) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+int RunSequenceVideo(const std::string& args) {
+  const std::string cmd = std::string(QMOCAP_BINARY_DIR) +
+                          "/bin/qmocap-sequence-video " + args +
+                          " > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
 // The cells of a CSV text, row by row.
 std::vector<std::vector<std::string>> CsvCells(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
@@ -1199,6 +1207,53 @@ double BvhFrameTime(const fs::path& bvh) {
   const std::size_t at = text.find(key);
   if (at == std::string::npos) return -1.0;
   return std::stod(text.substr(at + key.size()));
+}
+
+// qmocap-sequence-video writes a sequence as a video with the camera, model
+// and init files of the real-video path: frame 0's pose, the hand rectangles
+// the tracker takes on the sequence itself, and a video the tracker reads.
+TEST_F(TrackCommand, SequenceVideoFeedsTheRealVideoPath) {
+  const fs::path seq_out = Dir() / "out_seq_for_video";
+  ASSERT_EQ(RunTrack(Seq().string() + " -o " + seq_out.string() + kFlags +
+                     " --force"),
+            0);
+  const auto run = nlohmann::json::parse(ReadText(seq_out / "run.json"));
+  const fs::path v = Dir() / "as_video";
+  fs::remove_all(v);
+  ASSERT_EQ(
+      RunSequenceVideo(Seq().string() + " " + v.string() + " --codec MJPG"), 0);
+  for (const char* f :
+       {"video.avi", "camera.yaml", "model.yaml", "init.yaml"}) {
+    EXPECT_TRUE(fs::exists(v / f)) << f;
+  }
+  const InitSpec init = LoadInitFile((v / "init.yaml").string(), SmallCamera());
+  const PoseTable gt = ReadPoseCsv((Seq() / "groundtruth.csv").string());
+  EXPECT_EQ(init.pose, gt.poses[0]);
+  for (int i = 0; i < 2; ++i) {
+    const auto r =
+        run["hand_rect"][i == 0 ? "right" : "left"].get<std::vector<int>>();
+    ASSERT_TRUE(init.hand_rect[i]);
+    EXPECT_EQ(*init.hand_rect[i], cv::Rect(r[0], r[1], r[2], r[3]));
+  }
+  const fs::path out = Dir() / "out_from_video";
+  ASSERT_EQ(RunTrack((v / "video.avi").string() + " --camera " +
+                     (v / "camera.yaml").string() + " --model " +
+                     (v / "model.yaml").string() + " --init " +
+                     (v / "init.yaml").string() + " -o " + out.string() +
+                     kFlags + " --force"),
+            0);
+  EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).frames.size(), 6u);
+  EXPECT_EQ(ReadPoseCsv((out / "estimate.csv").string()).poses[0], gt.poses[0]);
+  // An existing folder needs --force; a bad codec or sequence writes nothing.
+  EXPECT_EQ(RunSequenceVideo(Seq().string() + " " + v.string()), 2);
+  const fs::path bad = Dir() / "as_video_bad";
+  EXPECT_EQ(
+      RunSequenceVideo(Seq().string() + " " + bad.string() + " --codec h264"),
+      2);
+  EXPECT_EQ(
+      RunSequenceVideo((Dir() / "no_such_seq").string() + " " + bad.string()),
+      2);
+  EXPECT_FALSE(fs::exists(bad));
 }
 
 TEST_F(TrackCommand, VideoFileIsTrackedAtItsOwnFrameRate) {
