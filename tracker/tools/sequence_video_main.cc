@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <memory>
 #include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
@@ -50,8 +51,8 @@ int Run(const std::filesystem::path& seq, const std::filesystem::path& out,
   const SequenceInfo info = ReadSequenceInfo(seq);
   const std::filesystem::path gt_path = seq / "groundtruth.csv";
   const PoseTable gt = ReadPoseCsv(gt_path.string());
-  if (gt.poses.empty()) {
-    throw InputError(gt_path.string(), "frame 0", "no rows");
+  if (gt.poses.empty() || gt.frames[0] != 0) {
+    throw InputError(gt_path.string(), "frame 0", "no row for frame 0");
   }
   const Pose& initial = gt.poses[0];
   StagedDir staged(out, force);
