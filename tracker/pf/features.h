@@ -173,8 +173,11 @@ class FeatureExtractor {
 
   // The first stage: grey image, edges and colour bins of `bgr`, on the
   // calling thread and, when `pool` has two workers or more, the colour bins
-  // on another. It reads nothing of the previous frames, so the next frame's
-  // can run (into another ImageFeatures) while this one's are in use.
+  // on another. It writes nothing that this frame's features still use, so
+  // the next frame's can run (into another ImageFeatures) while this one's
+  // are in use. With moving_canny_scale < 1 its edges also depend on the
+  // last frame given to ComputeDistances (where the frame changed), so it
+  // must follow that call.
   void ComputeEdges(const cv::Mat& bgr, ImageFeatures* out, ThreadPool* pool);
   // The second stage, on `out` filled by ComputeEdges: the moving edges
   // (against the previous frame given to ComputeDistances), both DTs and
