@@ -212,10 +212,12 @@ std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
   auto coincide = [&](int a, int b) { return (p[a] - p[b]).norm() <= same; };
 
   std::vector<std::string> compact(n);
+  std::vector<std::string> stem(n);  // compact without digits
   std::vector<std::optional<Side>> side(n);
   std::vector<bool> twist(n);
   for (int j = 0; j < n; ++j) {
     compact[j] = Compact(names[j]);
+    stem[j] = WithoutDigits(compact[j]);
     side[j] = SideOfName(names[j]);
     twist[j] = IsTwistName(names[j]);
   }
@@ -262,8 +264,7 @@ std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
     }
     // An upper arm in segments ("upperarm01" -> "upperarm02"): the first.
     while (shoulder >= 0 && parents[shoulder] >= 0 &&
-           WithoutDigits(compact[parents[shoulder]]) ==
-               WithoutDigits(compact[shoulder])) {
+           stem[parents[shoulder]] == stem[shoulder]) {
       shoulder = parents[shoulder];
     }
     if (shoulder < 0) {
@@ -286,8 +287,7 @@ std::array<ArmMapping, 2> DetectArmMapping(const BvhClip& clip,
       if (clip.IsEndSite(j)) continue;
       // Past twist helpers, joints at the elbow's centre and the forearm's
       // further segments ("lowerarm01" -> "lowerarm02").
-      if (twist[j] || coincide(j, elbow) ||
-          WithoutDigits(compact[j]) == WithoutDigits(compact[elbow])) {
+      if (twist[j] || coincide(j, elbow) || stem[j] == stem[elbow]) {
         stack.insert(stack.end(), children[j].rbegin(), children[j].rend());
       } else {
         below.push_back(j);

@@ -58,19 +58,20 @@ std::string ReadText(const fs::path& p) {
   return s.str();
 }
 
-int RunTrack(const std::string& args) {
-  const std::string cmd = std::string(QMOCAP_BINARY_DIR) +
-                          "/bin/qmocap-track " + args + " > /dev/null 2>&1";
+// Runs the built command `name` with `args`; its exit code.
+int RunCommand(const std::string& name, const std::string& args) {
+  const std::string cmd = std::string(QMOCAP_BINARY_DIR) + "/bin/" + name +
+                          " " + args + " > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+int RunTrack(const std::string& args) {
+  return RunCommand("qmocap-track", args);
+}
+
 int RunSequenceVideo(const std::string& args) {
-  const std::string cmd = std::string(QMOCAP_BINARY_DIR) +
-                          "/bin/qmocap-sequence-video " + args +
-                          " > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return RunCommand("qmocap-sequence-video", args);
 }
 
 // The cells of a CSV text, row by row.
@@ -255,7 +256,8 @@ TEST(Track, LookAheadGivesTheSameTrack) {
   for (int k : {3, 4, 11}) {
     std::ofstream(FramePath(dir / "seq", k), std::ios::trunc) << "bad";
   }
-  // Also with the weak edges of moving limbs, which read the next frame.
+  // Also with the weak edges of moving limbs, whose first stage reads the
+  // last frame's grey.
   for (const double weak : {1.0, 0.7}) {
     TrackSummary results[2];
     for (int r = 0; r < 2; ++r) {
