@@ -8,6 +8,7 @@
 #include <cstring>
 #include <opencv2/core.hpp>
 
+#include "tracker/pf/edge_cost.h"
 #include "tracker/pf/features.h"
 
 // AVX2 entry points where the compiler can target them per function.
@@ -369,8 +370,8 @@ template <int kSize, typename Key, typename Isa>
 [[gnu::always_inline]] inline void RunOrientedBody(
     Isa isa, const cv::Mat& src, int src_row0, int width,
     const ChamferMask& mask, std::int32_t cap, float truncate, int c0, int c1,
-    ChamferBand band, const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient,
-    std::vector<Key>* buffer, std::vector<int>* source_rows) {
+    ChamferBand band, const cv::Mat& grey, const cv::Mat* given, cv::Mat* dt,
+    cv::Mat* orient, std::vector<Key>* buffer, std::vector<int>* source_rows) {
   const int w = width;
   const int stride = w + 2 * kBorder;
   const int rows = c1 - c0 + 2 * kBorder;
@@ -418,11 +419,17 @@ template <int kSize, typename Key, typename Isa>
       std::memcpy(&word, s + j, sizeof(word));
       if (word == 0) continue;
       for (int k = j; k < j + 8; ++k) {
-        if (s[k]) cur[k] = GradientOrientation(grey, k, y);
+        if (s[k]) {
+          cur[k] = given != nullptr ? given->ptr<unsigned char>(y)[k]
+                                    : GradientOrientation(grey, k, y);
+        }
       }
     }
     for (; j < w; ++j) {
-      if (s[j]) cur[j] = GradientOrientation(grey, j, y);
+      if (s[j]) {
+        cur[j] = given != nullptr ? given->ptr<unsigned char>(y)[j]
+                                  : GradientOrientation(grey, j, y);
+      }
     }
     // Source pixels hold distance 0, which the left neighbour never beats.
     ScanForward(isa, cur, w, hv, ~Key{0xFF}, none);
@@ -488,11 +495,11 @@ template <int kSize, typename Key>
 void RunOriented(BaselineIsa, const cv::Mat& src, int src_row0, int width,
                  const ChamferMask& mask, std::int32_t cap, float truncate,
                  int c0, int c1, ChamferBand band, const cv::Mat& grey,
-                 cv::Mat* dt, cv::Mat* orient, std::vector<Key>* buffer,
-                 std::vector<int>* source_rows) {
+                 const cv::Mat* given, cv::Mat* dt, cv::Mat* orient,
+                 std::vector<Key>* buffer, std::vector<int>* source_rows) {
   RunOrientedBody<kSize>(BaselineIsa{}, src, src_row0, width, mask, cap,
-                         truncate, c0, c1, band, grey, dt, orient, buffer,
-                         source_rows);
+                         truncate, c0, c1, band, grey, given, dt, orient,
+                         buffer, source_rows);
 }
 
 #if QMOCAP_CHAMFER_HAS_AVX2
@@ -510,10 +517,11 @@ template <int kSize, typename Key>
 [[gnu::target("avx2")]] void RunOriented(
     Avx2Isa, const cv::Mat& src, int src_row0, int width,
     const ChamferMask& mask, std::int32_t cap, float truncate, int c0, int c1,
-    ChamferBand band, const cv::Mat& grey, cv::Mat* dt, cv::Mat* orient,
-    std::vector<Key>* buffer, std::vector<int>* source_rows) {
+    ChamferBand band, const cv::Mat& grey, const cv::Mat* given, cv::Mat* dt,
+    cv::Mat* orient, std::vector<Key>* buffer, std::vector<int>* source_rows) {
   RunOrientedBody<kSize>(Avx2Isa{}, src, src_row0, width, mask, cap, truncate,
-                         c0, c1, band, grey, dt, orient, buffer, source_rows);
+                         c0, c1, band, grey, given, dt, orient, buffer,
+                         source_rows);
 }
 #endif
 
@@ -521,22 +529,27 @@ template <int kSize, typename Key>
 template <typename Isa>
 void DtWith(Isa isa, const cv::Mat& src, int src_row0, int width,
             const ChamferMask& mask, std::int32_t cap, float truncate,
-            ChamferBand in, ChamferBand band, const cv::Mat* grey, cv::Mat* dt,
-            cv::Mat* orient, ChamferBuffers* buffers) {
+            ChamferBand in, ChamferBand band, const cv::Mat* grey,
+            const cv::Mat* given, cv::Mat* dt, cv::Mat* orient,
+            ChamferBuffers* buffers) {
   if (grey != nullptr) {
     std::vector<int>* rows = &buffers->source_rows;
     if (cap < kMaxPackedCap && mask.size == 5) {
       RunOriented<5>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
-                     in.y1, band, *grey, dt, orient, &buffers->dist, rows);
+                     in.y1, band, *grey, given, dt, orient, &buffers->dist,
+                     rows);
     } else if (cap < kMaxPackedCap) {
       RunOriented<3>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
-                     in.y1, band, *grey, dt, orient, &buffers->dist, rows);
+                     in.y1, band, *grey, given, dt, orient, &buffers->dist,
+                     rows);
     } else if (mask.size == 5) {
       RunOriented<5>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
-                     in.y1, band, *grey, dt, orient, &buffers->wide, rows);
+                     in.y1, band, *grey, given, dt, orient, &buffers->wide,
+                     rows);
     } else {
       RunOriented<3>(isa, src, src_row0, width, mask, cap, truncate, in.y0,
-                     in.y1, band, *grey, dt, orient, &buffers->wide, rows);
+                     in.y1, band, *grey, given, dt, orient, &buffers->wide,
+                     rows);
     }
   } else if (mask.size == 5) {
     Run<5>(isa, src, src_row0, width, mask, cap, truncate, in.y0, in.y1, band,
@@ -565,6 +578,17 @@ ChamferMask ChamferMaskOf(int size) {
   return m;
 }
 
+unsigned char OrientationOfGradient(int gx, int gy) {
+  if (gx >= -kGradRange && gx <= kGradRange && gy >= -kGradRange &&
+      gy <= kGradRange) {
+    return OrientationTable()[(gy + kGradRange) * kGradSide + gx + kGradRange];
+  }
+  // atan2(gy, gx) in degrees is atan2(d.x, -d.y) for d = (gy, -gx): the
+  // outline normal's formula, whose polynomial form gives the same degree.
+  return static_cast<unsigned char>(
+      OutlineNormalDegrees(Eigen::Vector2d(gy, -gx)));
+}
+
 unsigned char GradientOrientation(const cv::Mat& grey, int x, int y) {
   const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, grey.cols - 1);
   const int y0 = std::max(y - 1, 0), y1 = std::min(y + 1, grey.rows - 1);
@@ -587,7 +611,8 @@ ChamferBand ChamferInputRows(const ChamferMask& mask, float truncate,
 void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
                const ChamferMask& mask, float truncate, ChamferBand band,
                const cv::Mat* grey, cv::Mat* dt, cv::Mat* orient,
-               ChamferBuffers* buffers, ChamferIsa isa) {
+               ChamferBuffers* buffers, ChamferIsa isa,
+               const cv::Mat* source_orientation) {
   CV_Assert(src.type() == CV_8U && src.cols == width);
   CV_Assert(width > 0 && height > 0 && width <= kMaxSide && height <= kMaxSide);
   CV_Assert(0 <= band.y0 && band.y0 <= band.y1 && band.y1 <= height);
@@ -601,18 +626,22 @@ void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
               grey->cols == width);
     CV_Assert(orient->type() == CV_8U && orient->rows == height &&
               orient->cols == width);
+    CV_Assert(source_orientation == nullptr ||
+              (source_orientation->type() == CV_8U &&
+               source_orientation->rows == height &&
+               source_orientation->cols == width));
   }
   if (isa == ChamferIsa::kAuto) isa = BestChamferIsa();
   CV_Assert(ChamferIsaAvailable(isa));
 #if QMOCAP_CHAMFER_HAS_AVX2
   if (isa == ChamferIsa::kAvx2) {
     DtWith(Avx2Isa{}, src, src_row0, width, mask, cap, truncate, in, band, grey,
-           dt, orient, buffers);
+           source_orientation, dt, orient, buffers);
     return;
   }
 #endif
   DtWith(BaselineIsa{}, src, src_row0, width, mask, cap, truncate, in, band,
-         grey, dt, orient, buffers);
+         grey, source_orientation, dt, orient, buffers);
 }
 
 bool ChamferIsaAvailable(ChamferIsa isa) {

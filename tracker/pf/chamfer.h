@@ -39,6 +39,8 @@ ChamferMask ChamferMaskOf(int size);
 // central differences (one-sided at the image border): round(atan2(gy, gx))
 // folded into [0, 180). Uses a table of every (gx, gy).
 unsigned char GradientOrientation(const cv::Mat& grey, int x, int y);
+// The same orientation for a gradient (gx, gy) (any scale).
+unsigned char OrientationOfGradient(int gx, int gy);
 
 // Scratch for one band; grows to the largest band seen and is then reused.
 struct ChamferBuffers {
@@ -72,11 +74,15 @@ ChamferIsa BestChamferIsa();
 // Writes those rows of `dt` (CV_32F, allocated by the caller) and, when
 // `grey` is not null, of `orient` (CV_8U): the orientation of the nearest
 // source pixel, from `grey` (the full image), or kNoOrientation where the
-// distance is not below `truncate`. `isa` must be available.
+// distance is not below `truncate`. `isa` must be available. With
+// `source_orientation` (CV_8U, the image's size; needs `grey`) the
+// orientation of each source pixel is read from it instead of computed from
+// `grey` (edges from a colour gradient, FeatureOptions::colour_edges).
 void ChamferDt(const cv::Mat& src, int src_row0, int width, int height,
                const ChamferMask& mask, float truncate, ChamferBand band,
                const cv::Mat* grey, cv::Mat* dt, cv::Mat* orient,
-               ChamferBuffers* buffers, ChamferIsa isa = ChamferIsa::kAuto);
+               ChamferBuffers* buffers, ChamferIsa isa = ChamferIsa::kAuto,
+               const cv::Mat* source_orientation = nullptr);
 
 }  // namespace qmocap::pf
 

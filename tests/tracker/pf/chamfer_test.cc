@@ -326,6 +326,67 @@ TEST(Chamfer, InstructionSetsGiveIdenticalResults) {
   }
 }
 
+// OrientationOfGradient is the orientation of GradientOrientation for any
+// gradient, as Sobel derivatives of a colour channel give (up to 4 x 255).
+TEST(Chamfer, OrientationOfGradientMatchesAtan2) {
+  cv::RNG rng(5);
+  for (int it = 0; it < 20000; ++it) {
+    const int range = it % 2 == 0 ? 255 : 1020;
+    const int gx = rng.uniform(-range, range + 1);
+    const int gy = rng.uniform(-range, range + 1);
+    double deg = std::atan2(static_cast<double>(gy), static_cast<double>(gx)) *
+                 (180.0 / 3.14159265358979323846);
+    if (deg < 0.0) deg += 180.0;
+    int want = static_cast<int>(deg + 0.5);
+    if (want >= 180) want -= 180;
+    ASSERT_EQ(OrientationOfGradient(gx, gy), want) << gx << "," << gy;
+  }
+}
+
+// With a source orientation map, the orientation of the nearest source pixel
+// comes from the map: the map of GradientOrientation gives the result of the
+// grey image bit for bit, and a constant map that constant wherever the
+// distance is below the truncation, with either instruction set.
+TEST(Chamfer, SourceOrientationMapIsCarried) {
+  cv::RNG rng(17);
+  std::vector<ChamferIsa> isas = {ChamferIsa::kBaseline};
+  if (ChamferIsaAvailable(ChamferIsa::kAvx2)) isas.push_back(ChamferIsa::kAvx2);
+  for (int it = 0; it < 8; ++it) {
+    const Case c = RandomCase(&rng, 30 + 7 * it, 20 + 5 * it, 0.02);
+    cv::Mat from_grey(c.grey.size(), CV_8U), constant(c.grey.size(), CV_8U);
+    constant.setTo(42);
+    for (int y = 0; y < c.grey.rows; ++y) {
+      for (int x = 0; x < c.grey.cols; ++x) {
+        from_grey.at<unsigned char>(y, x) = GradientOrientation(c.grey, x, y);
+      }
+    }
+    for (const ChamferIsa isa : isas) {
+      for (int mask : {3, 5}) {
+        cv::Mat dt0, o0;
+        Dt(c, mask, 12.0f, true, 1, &dt0, &o0, isa);
+        for (const cv::Mat* map : {&from_grey, &constant}) {
+          cv::Mat dt(c.src.size(), CV_32F), o(c.src.size(), CV_8U);
+          ChamferBuffers buffers;
+          ChamferDt(c.src, 0, c.src.cols, c.src.rows, ChamferMaskOf(mask),
+                    12.0f, ChamferBand{0, c.src.rows}, &c.grey, &dt, &o,
+                    &buffers, isa, map);
+          ASSERT_TRUE(SameImage(dt, dt0)) << "mask " << mask;
+          if (map == &from_grey) {
+            ASSERT_TRUE(SameImage(o, o0)) << "mask " << mask;
+            continue;
+          }
+          for (int y = 0; y < c.src.rows; ++y) {
+            for (int x = 0; x < c.src.cols; ++x) {
+              const int want = dt.at<float>(y, x) < 12.0f ? 42 : kNoOrientation;
+              ASSERT_EQ(o.at<unsigned char>(y, x), want) << x << "," << y;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(Chamfer, BandReadsOnlyItsInputRows) {
   cv::RNG rng(9);
   const Case c = RandomCase(&rng, 64, 200, 0.01);
