@@ -8,7 +8,9 @@
 //                        cumulative (0 kinematics, 1 + projection, 2 +
 //                        hidden lines, 3 + contour term; 4 kinematics +
 //                        colour term);
-//   BM_Features          the per-frame image features;
+//   BM_Features/T/C      the per-frame image features on T workers; C: edges
+//                        from the colour gradient (features.colour_edges) or
+//                        the grey one (0);
 //   BM_ChamferDt/O/I     the DT of all edges of one frame, whole image, one
 //                        core; O: with orientation (the default); I: the
 //                        instruction set (0 baseline, 1 AVX2);
@@ -199,7 +201,9 @@ BENCHMARK(BM_ParticleStages)->DenseRange(0, 4);
 void BM_Features(benchmark::State& state) {
   const Fixture& f = Get();
   ThreadPool pool(static_cast<int>(state.range(0)));
-  FeatureExtractor fx(f.config.features);
+  FeatureOptions options = f.config.features;
+  options.colour_edges = state.range(1) != 0;
+  FeatureExtractor fx(options);
   ImageFeatures features;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -207,7 +211,7 @@ void BM_Features(benchmark::State& state) {
     benchmark::DoNotOptimize(features.dt.data);
   }
 }
-BENCHMARK(BM_Features)->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK(BM_Features)->ArgsProduct({{1, 2}, {0, 1}})->UseRealTime();
 
 void BM_ChamferDt(benchmark::State& state) {
   const Fixture& f = Get();

@@ -42,6 +42,7 @@ features:                 # sections IV-A and IV-C
   blur_sigma_px: 1.0
   canny_low: 40.0
   canny_high: 100.0
+  colour_edges: false     # beyond-paper: Canny on the colour gradient (for limbs of the background's brightness)
   moving_canny_scale: 1.0  # beyond-paper: also edges at this times the thresholds where the frame changed (1 = off)
   motion_blur_px: 4       # ... within this many pixels of a change
   motion_noise_factor: 5.0  # ... of more than this times the frame's median change

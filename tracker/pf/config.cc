@@ -173,6 +173,7 @@ TrackerConfig LoadTrackerConfig(const std::string& path) {
     f.canny_low = m.Double("canny_low", f.canny_low);
     f.canny_high = m.Double("canny_high", f.canny_high);
     f.moving_canny_scale = m.Double("moving_canny_scale", f.moving_canny_scale);
+    f.colour_edges = m.Bool("colour_edges", f.colour_edges);
     f.motion_blur_px = m.Int("motion_blur_px", f.motion_blur_px);
     f.motion_noise_factor =
         m.Double("motion_noise_factor", f.motion_noise_factor);
@@ -320,6 +321,7 @@ nlohmann::json ConfigToJson(const TrackerConfig& c) {
         {"canny_low", f.canny_low},
         {"canny_high", f.canny_high},
         {"moving_canny_scale", f.moving_canny_scale},
+        {"colour_edges", f.colour_edges},
         {"motion_blur_px", f.motion_blur_px},
         {"motion_noise_factor", f.motion_noise_factor},
         {"dt_truncate_px", f.dt_truncate_px},

@@ -1,5 +1,9 @@
 #include "tracker/pf/features.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +17,58 @@
 
 namespace qmocap::pf {
 namespace {
+
+// (ox, oy)[x] = the (gx[c], gy[c])[x] with the largest gx^2 + gy^2 (ties: the
+// first channel), for x < w. Sobel derivatives of 8-bit channels, so the
+// squares fit 32 bits.
+void StrongestChannel(const std::array<const short*, 3>& gx,
+                      const std::array<const short*, 3>& gy, int w, short* ox,
+                      short* oy) {
+  int x = 0;
+#if defined(__SSE2__)
+  const auto square = [](__m128i a, __m128i b, __m128i* lo, __m128i* hi) {
+    const __m128i l = _mm_unpacklo_epi16(a, b);
+    const __m128i h = _mm_unpackhi_epi16(a, b);
+    *lo = _mm_madd_epi16(l, l);
+    *hi = _mm_madd_epi16(h, h);
+  };
+  const auto select = [](__m128i mask, __m128i yes, __m128i no) {
+    return _mm_or_si128(_mm_and_si128(mask, yes), _mm_andnot_si128(mask, no));
+  };
+  for (; x + 8 <= w; x += 8) {
+    __m128i a[3], b[3], lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) {
+      a[c] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(gx[c] + x));
+      b[c] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(gy[c] + x));
+      square(a[c], b[c], &lo[c], &hi[c]);
+    }
+    const __m128i c1_lo = _mm_cmpgt_epi32(lo[1], lo[0]);
+    const __m128i c1_hi = _mm_cmpgt_epi32(hi[1], hi[0]);
+    const __m128i m_lo = select(c1_lo, lo[1], lo[0]);
+    const __m128i m_hi = select(c1_hi, hi[1], hi[0]);
+    const __m128i c1 = _mm_packs_epi32(c1_lo, c1_hi);
+    const __m128i c2 = _mm_packs_epi32(_mm_cmpgt_epi32(lo[2], m_lo),
+                                       _mm_cmpgt_epi32(hi[2], m_hi));
+    const __m128i sx = select(c2, a[2], select(c1, a[1], a[0]));
+    const __m128i sy = select(c2, b[2], select(c1, b[1], b[0]));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(ox + x), sx);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(oy + x), sy);
+  }
+#endif
+  for (; x < w; ++x) {
+    int best = 0;
+    int best_m = gx[0][x] * gx[0][x] + gy[0][x] * gy[0][x];
+    for (int c = 1; c < 3; ++c) {
+      const int m = gx[c][x] * gx[c][x] + gy[c][x] * gy[c][x];
+      if (m > best_m) {
+        best_m = m;
+        best = c;
+      }
+    }
+    ox[x] = gx[best][x];
+    oy[x] = gy[best][x];
+  }
+}
 
 void Require(bool ok, const std::string& source, const std::string& field,
              const std::string& message) {
@@ -289,7 +345,8 @@ void FeatureExtractor::DtBand(bool motion, ImageFeatures* out, Band* band) {
   }
   if (options_.orientation) {
     ChamferDt(out->edges, 0, w, h, mask_all_, truncate, rows, &out->grey,
-              &out->dt_all, &orient_all_, &band->dt_all);
+              &out->dt_all, &orient_all_, &band->dt_all, ChamferIsa::kAuto,
+              out->edge_orientation.empty() ? nullptr : &out->edge_orientation);
   } else if (!exact) {
     ChamferDt(out->edges, 0, w, h, mask_all_, truncate, rows, nullptr,
               &out->dt_all, nullptr, &band->dt_all);
@@ -357,8 +414,34 @@ void FeatureExtractor::ComputeEdges(const cv::Mat& bgr, ImageFeatures* out,
       }
       // Canny from its 3x3 Sobel derivatives (as cv::Canny computes them), in
       // buffers kept across frames.
-      cv::Sobel(out->grey, dx_, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
-      cv::Sobel(out->grey, dy_, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+      if (options_.colour_edges) {
+        if (options_.blur_sigma_px > 0.0) {
+          cv::GaussianBlur(bgr, blurred_bgr_, cv::Size(0, 0),
+                           options_.blur_sigma_px);
+        } else {
+          bgr.copyTo(blurred_bgr_);
+        }
+        cv::split(blurred_bgr_, channels_);
+        for (int c = 0; c < 3; ++c) {
+          cv::Sobel(channels_[c], channel_dx_[c], CV_16S, 1, 0, 3, 1, 0,
+                    cv::BORDER_REPLICATE);
+          cv::Sobel(channels_[c], channel_dy_[c], CV_16S, 0, 1, 3, 1, 0,
+                    cv::BORDER_REPLICATE);
+        }
+        dx_.create(h, w, CV_16S);
+        dy_.create(h, w, CV_16S);
+        for (int y = 0; y < h; ++y) {
+          std::array<const short*, 3> gx, gy;
+          for (int c = 0; c < 3; ++c) {
+            gx[c] = channel_dx_[c].ptr<short>(y);
+            gy[c] = channel_dy_[c].ptr<short>(y);
+          }
+          StrongestChannel(gx, gy, w, dx_.ptr<short>(y), dy_.ptr<short>(y));
+        }
+      } else {
+        cv::Sobel(out->grey, dx_, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
+        cv::Sobel(out->grey, dy_, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+      }
       cv::Canny(dx_, dy_, out->edges, options_.canny_low, options_.canny_high);
       if (options_.moving_canny_scale < 1.0 &&
           options_.motion != MotionMode::kNone && !prev_grey_.empty() &&
@@ -396,6 +479,20 @@ void FeatureExtractor::ComputeEdges(const cv::Mat& bgr, ImageFeatures* out,
         }
         cv::bitwise_and(weak_edges_, changed_, weak_edges_);
         cv::bitwise_or(out->edges, weak_edges_, out->edges);
+      }
+      if (options_.colour_edges) {
+        out->edge_orientation.create(h, w, CV_8U);
+        for (int y = 0; y < h; ++y) {
+          const unsigned char* e = out->edges.ptr<unsigned char>(y);
+          const short* gx = dx_.ptr<short>(y);
+          const short* gy = dy_.ptr<short>(y);
+          unsigned char* o = out->edge_orientation.ptr<unsigned char>(y);
+          for (int x = 0; x < w; ++x) {
+            o[x] = e[x] ? OrientationOfGradient(gx[x], gy[x]) : 0;
+          }
+        }
+      } else {
+        out->edge_orientation.release();
       }
     } else if (options_.colour_soft) {
       bgr.copyTo(out->bins);

@@ -13,6 +13,7 @@
 #define QMOCAP_TRACKER_PF_FEATURES_H_
 
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ struct FeatureOptions {
   // times its median over the frame (the noise), within motion_blur_px of
   // such a pixel.
   double moving_canny_scale = 1.0;
+  // Beyond-paper: Canny on the colour gradient instead of the grey one (at
+  // each pixel the channel whose Sobel gradient is largest; the edge
+  // orientation of the oriented matching from it too), so that a boundary
+  // between two colours of like brightness (skin on a beige wall) gives an
+  // edge. The motion test stays on the grey image.
+  bool colour_edges = false;
   int motion_blur_px = 4;
   double motion_noise_factor = 5.0;
   float dt_truncate_px = 20.0f;  // DT values are capped here
@@ -152,6 +159,9 @@ struct ImageFeatures {
   // orientation is not kept - the motion filter already rejects static
   // clutter and it saves carrying orientation through a second DT).
   cv::Mat orientation;
+  // CV_8U, with FeatureOptions::colour_edges: the colour gradient's
+  // orientation (degrees [0, 180)) at each edge pixel; empty otherwise.
+  cv::Mat edge_orientation;
   // CV_8UC3, colour bin per channel (BGR order); with colour_soft, the
   // channel values (the frame itself).
   cv::Mat bins;
@@ -206,6 +216,9 @@ class FeatureExtractor {
   ChamferMask mask_all_, mask_of_;
   cv::Mat prev_grey_;
   cv::Mat raw_grey_, dx_, dy_, weak_edges_, changed_;
+  cv::Mat blurred_bgr_;
+  std::vector<cv::Mat> channels_;
+  std::array<cv::Mat, 3> channel_dx_, channel_dy_;
   cv::Mat scratch_flow_, scratch_dt_of_, orient_all_;
   cv::Mat scratch_inv_, scratch_inv_of_;  // exact (dt_mask 0) DT input
   std::vector<Band> bands_;

@@ -190,6 +190,105 @@ TEST(Features, WeakEdgesAreTakenWhereTheFrameChanged) {
   EXPECT_THROW(bad.Check("t.yaml"), InputError);
 }
 
+// A square whose colour differs from the wall's but whose grey level is the
+// same gives no grey edges; with colour_edges its outline is found, with the
+// orientation of its sides.
+TEST(Features, ColourEdgesFindABoundaryOfLikeBrightness) {
+  // Grey 0.114 B + 0.587 G + 0.299 R = 100 for both colours.
+  cv::Mat img(120, 160, CV_8UC3, cv::Scalar(100, 100, 100));
+  cv::rectangle(img, cv::Rect(50, 30, 60, 60), cv::Scalar(44, 60, 200),
+                cv::FILLED);
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  ASSERT_LE(std::abs(grey.at<unsigned char>(60, 80) - 100), 1);
+  FeatureOptions o;
+  FeatureExtractor plain(o);
+  ImageFeatures f;
+  plain.Compute(img, &f, nullptr);
+  EXPECT_EQ(cv::countNonZero(f.edges), 0);
+  EXPECT_TRUE(f.edge_orientation.empty());
+  o.colour_edges = true;
+  FeatureExtractor colour(o);
+  ThreadPool pool(2);
+  colour.Compute(img, &f, &pool);
+  // The outline, about 4 x 60 pixels.
+  EXPECT_GT(cv::countNonZero(f.edges), 200);
+  EXPECT_LT(cv::countNonZero(f.edges), 300);
+  // On the outline the DT is 0; on the left side the gradient runs along x
+  // (0 deg), on the top side along y (90 deg).
+  const auto nearest_edge_x = [&](int y, int x0, int x1) {
+    for (int x = x0; x < x1; ++x) {
+      if (f.edges.at<unsigned char>(y, x)) return x;
+    }
+    return -1;
+  };
+  const int left = nearest_edge_x(60, 44, 56);
+  ASSERT_GE(left, 0);
+  EXPECT_EQ(f.dt.at<float>(60, left), 0.0f);
+  EXPECT_EQ(f.orientation.at<unsigned char>(60, left), 0);
+  int top = -1;
+  for (int y = 24; y < 36 && top < 0; ++y) {
+    if (f.edges.at<unsigned char>(y, 80)) top = y;
+  }
+  ASSERT_GE(top, 0);
+  EXPECT_EQ(f.orientation.at<unsigned char>(top, 80), 90);
+}
+
+// colour_edges is Canny on the Sobel derivatives of whichever channel of the
+// blurred frame has the largest squared gradient (the first on ties), with
+// the orientation of that gradient: checked against that definition on
+// random frames (odd widths too, for the vector loop's tail).
+TEST(Features, ColourEdgesAreCannyOfTheStrongestChannel) {
+  cv::RNG rng(23);
+  FeatureOptions o;
+  o.colour_edges = true;
+  for (const cv::Size size : {cv::Size(64, 48), cv::Size(77, 31)}) {
+    cv::Mat img(size, CV_8UC3);
+    rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(img, img, cv::Size(0, 0), 1.5);
+    FeatureExtractor fx(o);
+    ImageFeatures f;
+    fx.Compute(img, &f, nullptr);
+    cv::Mat blurred;
+    cv::GaussianBlur(img, blurred, cv::Size(0, 0), o.blur_sigma_px);
+    cv::Mat dx3, dy3;
+    cv::Sobel(blurred, dx3, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(blurred, dy3, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+    cv::Mat dx(size, CV_16S), dy(size, CV_16S);
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const cv::Vec3s a = dx3.at<cv::Vec3s>(y, x);
+        const cv::Vec3s b = dy3.at<cv::Vec3s>(y, x);
+        int best = 0;
+        for (int c = 1; c < 3; ++c) {
+          if (a[c] * a[c] + b[c] * b[c] >
+              a[best] * a[best] + b[best] * b[best]) {
+            best = c;
+          }
+        }
+        dx.at<short>(y, x) = a[best];
+        dy.at<short>(y, x) = b[best];
+      }
+    }
+    cv::Mat edges;
+    cv::Canny(dx, dy, edges, o.canny_low, o.canny_high);
+    EXPECT_EQ(cv::norm(edges, f.edges, cv::NORM_INF), 0.0) << size;
+    ASSERT_GT(cv::countNonZero(edges), 20) << size;
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        if (!edges.at<unsigned char>(y, x)) continue;
+        double deg = std::atan2(static_cast<double>(dy.at<short>(y, x)),
+                                static_cast<double>(dx.at<short>(y, x))) *
+                     (180.0 / std::numbers::pi);
+        if (deg < 0.0) deg += 180.0;
+        const int want = static_cast<int>(deg + 0.5) % 180;
+        ASSERT_EQ(f.edge_orientation.at<unsigned char>(y, x), want)
+            << x << "," << y;
+      }
+    }
+  }
+}
+
 TEST(Features, SameImageTwiceHasNoMovingEdges) {
   FeatureExtractor fx(FeatureOptions{});
   ImageFeatures f;
