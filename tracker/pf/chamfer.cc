@@ -56,6 +56,11 @@ const std::vector<unsigned char>& OrientationTable() {
   return table;
 }
 
+// The orientation of a gradient with |gx|, |gy| <= kGradRange, from the table.
+unsigned char TableOrientation(int gx, int gy) {
+  return OrientationTable()[(gy + kGradRange) * kGradSide + gx + kGradRange];
+}
+
 // The smallest distance (1/65536 px) that is not below `truncate`, capped.
 std::int32_t CapOf(float truncate) {
   const double m = std::ceil(static_cast<double>(truncate) * 65536.0);
@@ -581,7 +586,7 @@ ChamferMask ChamferMaskOf(int size) {
 unsigned char OrientationOfGradient(int gx, int gy) {
   if (gx >= -kGradRange && gx <= kGradRange && gy >= -kGradRange &&
       gy <= kGradRange) {
-    return OrientationTable()[(gy + kGradRange) * kGradSide + gx + kGradRange];
+    return TableOrientation(gx, gy);
   }
   // atan2(gy, gx) in degrees is atan2(d.x, -d.y) for d = (gy, -gx): the
   // outline normal's formula, whose polynomial form gives the same degree.
@@ -596,7 +601,7 @@ unsigned char GradientOrientation(const cv::Mat& grey, int x, int y) {
                  grey.ptr<unsigned char>(y)[x0];
   const int gy = static_cast<int>(grey.ptr<unsigned char>(y1)[x]) -
                  grey.ptr<unsigned char>(y0)[x];
-  return OrientationTable()[(gy + kGradRange) * kGradSide + gx + kGradRange];
+  return TableOrientation(gx, gy);
 }
 
 ChamferBand ChamferInputRows(const ChamferMask& mask, float truncate,

@@ -41,14 +41,14 @@ struct FeatureOptions {
   // times its median over the frame (the noise), within motion_blur_px of
   // such a pixel.
   double moving_canny_scale = 1.0;
+  int motion_blur_px = 4;
+  double motion_noise_factor = 5.0;
   // Beyond-paper: Canny on the colour gradient instead of the grey one (at
   // each pixel the channel whose Sobel gradient is largest; the edge
   // orientation of the oriented matching from it too), so that a boundary
   // between two colours of like brightness (skin on a beige wall) gives an
   // edge. The motion test stays on the grey image.
   bool colour_edges = false;
-  int motion_blur_px = 4;
-  double motion_noise_factor = 5.0;
   float dt_truncate_px = 20.0f;  // DT values are capped here
   // Chamfer mask of the DTs (chamfer.h): 3, 5 or 0 (exact Euclidean). With
   // `orientation` the DT of all edges always uses the 5x5 mask.
